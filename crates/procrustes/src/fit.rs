@@ -1,0 +1,302 @@
+//! The common-point fit: one pass to gather the moments, a closed-form solve, one residual pass,
+//! then the statistics, the parameter uncertainties and the per-point diagnostics.
+
+use nalgebra::Vector3;
+
+use crate::diagnostics::{duplicates, leave_one_out};
+use crate::moments::accumulate;
+use crate::solve::solve;
+use crate::statistics::distance;
+use crate::uncertainty::uncertainty;
+use crate::warning::LARGE_SCALE_PPM;
+use crate::{geometry, Error, Frame, Model, Similarity, Statistics, Uncertainty, Warning};
+
+/// Options of a fit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FitOptions<'w> {
+    /// The transform model; 7 parameters by default.
+    pub model: Model,
+    /// Optional per-point weights `w_i ≥ 0`, one per common point. A weight of 0 leaves the
+    /// point out of the fit; it is still transformed and reported.
+    pub weights: Option<&'w [f64]>,
+    /// Most common points for which leave-one-out residuals and the duplicate check are computed.
+    pub diagnostics_limit: usize,
+}
+
+/// Default of [`FitOptions::diagnostics_limit`].
+pub const DIAGNOSTICS_LIMIT: usize = 10_000;
+
+impl Default for FitOptions<'_> {
+    fn default() -> Self {
+        FitOptions {
+            model: Model::Similarity,
+            weights: None,
+            diagnostics_limit: DIAGNOSTICS_LIMIT,
+        }
+    }
+}
+
+impl FitOptions<'_> {
+    /// Default options with the given model.
+    pub fn model(model: Model) -> FitOptions<'static> {
+        FitOptions {
+            model,
+            ..FitOptions::default()
+        }
+    }
+}
+
+/// The result of a fit, `B → A`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fit {
+    /// The model fitted.
+    pub model: Model,
+    /// The transform `a = S·R·b + T`.
+    pub transform: Similarity,
+    /// Every point of B carried into A, used in the fit or not.
+    pub transformed: Vec<[f64; 3]>,
+    /// Residuals `e_i = b′_i − a_i` of every point.
+    pub residuals: Vec<[f64; 3]>,
+    /// Whether each point was in the fit (weight > 0).
+    pub in_fit: Vec<bool>,
+    /// Leave-one-out `|d|` of every point, `None` where the other points cannot be fitted; the
+    /// whole list is `None` above [`FitOptions::diagnostics_limit`].
+    pub leave_one_out: Option<Vec<Option<f64>>>,
+    /// Statistics over the points in the fit.
+    pub used: Statistics,
+    /// Statistics over all points, in the fit or not.
+    pub all: Statistics,
+    /// Redundancy `r = 3n − p` over the `n` points in the fit.
+    pub redundancy: usize,
+    /// A-posteriori standard deviation of unit weight, `σ0 = √(Σ w_i|e_i|² / r)`.
+    pub sigma0: f64,
+    /// Standard deviations of the parameters.
+    pub uncertainty: Uncertainty,
+    /// Everything worth a second look.
+    pub warnings: Vec<Warning>,
+}
+
+impl Fit {
+    /// `|d|` of point `i`.
+    pub fn distance(&self, i: usize) -> Option<f64> {
+        self.residuals.get(i).map(distance)
+    }
+}
+
+/// Fits the transform that carries the points of B onto the common points of A, `B → A`.
+///
+/// Row `i` of `a` and of `b` is the same physical point.
+///
+/// # Errors
+/// - [`Error::LengthMismatch`], [`Error::WeightCountMismatch`] for lists of different sizes;
+/// - [`Error::TooFewPoints`], [`Error::TooFewUsedPoints`], [`Error::AllWeightsZero`];
+/// - [`Error::NonFinite`], [`Error::InvalidWeight`], [`Error::InvalidScale`] naming the input;
+/// - [`Error::Coincident`], [`Error::Collinear`], [`Error::IndeterminateRotation`] for geometry
+///   that does not fix a rotation;
+/// - [`Error::Numerical`] when a run-time check of the linear algebra fails.
+pub fn fit(a: &[[f64; 3]], b: &[[f64; 3]], options: &FitOptions<'_>) -> Result<Fit, Error> {
+    let n = a.len();
+    if n != b.len() {
+        return Err(Error::LengthMismatch { a: n, b: b.len() });
+    }
+    if let Some(w) = options.weights.filter(|w| w.len() != n) {
+        return Err(Error::WeightCountMismatch {
+            weights: w.len(),
+            points: n,
+        });
+    }
+    if n < 3 {
+        return Err(Error::TooFewPoints { found: n });
+    }
+    let model = options.model;
+    model.validate()?;
+    let weight = |i: usize| options.weights.map_or(1.0, |w| w[i]);
+
+    let m = accumulate(a, b, options.weights)?;
+    let mut warnings = Vec::new();
+    geometry::check(&m, &mut warnings)?;
+    let solution = solve(&m, model)?;
+    let t = solution.transform;
+
+    let (oa, ob) = (m.origin_a, m.origin_b);
+    let sr = t.rotation * t.scale;
+    let mut transformed = Vec::with_capacity(n);
+    let mut residuals = Vec::with_capacity(n);
+    let mut weighted_sq = 0.0;
+    for (i, (pa, pb)) in a.iter().zip(b).enumerate() {
+        let pred = sr * (Vector3::from(*pb) - ob) + solution.shifted_translation;
+        let e = pred - (Vector3::from(*pa) - oa);
+        weighted_sq += weight(i) * e.norm_squared();
+        transformed.push((pred + oa).into());
+        residuals.push(e.into());
+    }
+    let in_fit: Vec<bool> = (0..n).map(|i| weight(i) > 0.0).collect();
+    let redundancy = 3 * m.used - model.parameter_count();
+    let sigma0 = (weighted_sq / redundancy as f64).sqrt();
+    let uncertainty = uncertainty(&m, &t, model, sigma0)?;
+
+    if let Some(ratio) = solution.reflection_ratio.filter(|r| *r > 10.0) {
+        warnings.push(Warning::Reflection { ratio });
+    }
+    if t.cardan_angles().is_gimbal_locked() {
+        warnings.push(Warning::GimbalLock);
+    }
+    if t.scale_ppm().abs() > LARGE_SCALE_PPM {
+        warnings.push(Warning::LargeScale { ppm: t.scale_ppm() });
+    }
+    let leave_one_out = if n <= options.diagnostics_limit {
+        warnings.extend(duplicates(b, Frame::B, |i| in_fit[i]));
+        warnings.extend(duplicates(a, Frame::A, |i| in_fit[i]));
+        Some(leave_one_out(a, b, weight, &m, model, &residuals))
+    } else {
+        warnings.push(Warning::DiagnosticsSkipped {
+            points: n,
+            limit: options.diagnostics_limit,
+        });
+        None
+    };
+
+    Ok(Fit {
+        model,
+        transform: t,
+        used: Statistics::from_residuals(&residuals, |i| in_fit[i]),
+        all: Statistics::from_residuals(&residuals, |_| true),
+        transformed,
+        residuals,
+        in_fit,
+        leave_one_out,
+        redundancy,
+        sigma0,
+        uncertainty,
+        warnings,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotation::CardanAngles;
+
+    fn cloud(n: usize) -> Vec<[f64; 3]> {
+        (0..n)
+            .map(|i| {
+                let t = i as f64;
+                [1000.0 * (t * 0.9).sin(), 800.0 * (t * 1.7).cos(), 300.0 * (t * 0.4).sin() + t]
+            })
+            .collect()
+    }
+
+    fn truth() -> Similarity {
+        Similarity::new(1.00002, CardanAngles { x: 2.0, y: -1.0, z: 75.0 }.to_matrix(), [500.0, -20.0, 3.0])
+    }
+
+    #[test]
+    fn zero_weight_points_are_reported_but_not_fitted() {
+        let b = cloud(8);
+        let mut a: Vec<_> = b.iter().map(|&p| truth().apply(p)).collect();
+        a[5][0] += 1.0; // a bumped nest
+        let w = [1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0, 1.0];
+        let f = fit(&a, &b, &FitOptions { weights: Some(&w), ..Default::default() }).unwrap();
+        assert!(f.used.max_distance < 1e-9, "{:?}", f.used);
+        assert!((f.residuals[5][0] + 1.0).abs() < 1e-9);
+        assert!((f.all.max_distance - 1.0).abs() < 1e-9);
+        assert_eq!((f.used.count, f.all.count, f.redundancy), (7, 8, 14));
+        assert!(!f.in_fit[5]);
+        assert_eq!(f.leave_one_out.as_ref().unwrap()[5], f.distance(5));
+    }
+
+    #[test]
+    fn leave_one_out_finds_the_bumped_nest() {
+        let b = cloud(9);
+        let mut a: Vec<_> = b.iter().map(|&p| truth().apply(p)).collect();
+        a[3][2] += 0.5;
+        let f = fit(&a, &b, &FitOptions::default()).unwrap();
+        let loo = f.leave_one_out.clone().unwrap();
+        // Left out, point 4 no longer pulls the fit: its residual is the whole bump.
+        assert!((loo[3].unwrap() - 0.5).abs() < 1e-9);
+        assert!(loo[3].unwrap() > f.distance(3).unwrap());
+        for (i, d) in loo.iter().enumerate().filter(|(i, _)| *i != 3) {
+            assert!(d.unwrap() < 0.5, "point {i}");
+        }
+    }
+
+    #[test]
+    fn leave_one_out_is_none_where_the_rest_cannot_be_fitted() {
+        let b = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+        let a: Vec<_> = b.iter().map(|&p| truth().apply(p)).collect();
+        let f = fit(&a, &b, &FitOptions::model(Model::Rigid)).unwrap();
+        let loo = f.leave_one_out.unwrap();
+        assert_eq!(loo[3], None); // the rest is collinear
+        assert!(loo[0].is_some());
+    }
+
+    #[test]
+    fn input_errors() {
+        let b = cloud(4);
+        assert_eq!(
+            fit(&b[..3], &b, &FitOptions::default()).unwrap_err(),
+            Error::LengthMismatch { a: 3, b: 4 }
+        );
+        assert_eq!(
+            fit(&b[..2], &b[..2], &FitOptions::default()).unwrap_err(),
+            Error::TooFewPoints { found: 2 }
+        );
+        let w = [1.0; 3];
+        assert_eq!(
+            fit(&b, &b, &FitOptions { weights: Some(&w), ..Default::default() }).unwrap_err(),
+            Error::WeightCountMismatch { weights: 3, points: 4 }
+        );
+        assert!(matches!(
+            fit(&b, &b, &FitOptions::model(Model::FixedScale(0.0))),
+            Err(Error::InvalidScale { .. })
+        ));
+        assert_eq!(fit(&[], &[], &FitOptions::default()).unwrap_err(), Error::TooFewPoints { found: 0 });
+    }
+
+    #[test]
+    fn fixed_scale_is_kept() {
+        let b = cloud(6);
+        let a: Vec<_> = b.iter().map(|&p| truth().apply(p)).collect();
+        let f = fit(&a, &b, &FitOptions::model(Model::fixed_scale_ppm(20.0))).unwrap();
+        assert_eq!(f.transform.scale, 1.0 + 20e-6);
+        assert!(f.used.max_distance < 1e-9);
+        assert_eq!(f.redundancy, 12);
+        assert!(f.uncertainty.scale_ppm.is_none());
+    }
+
+    #[test]
+    fn diagnostics_are_skipped_above_the_limit() {
+        let b = cloud(20);
+        let a: Vec<_> = b.iter().map(|&p| truth().apply(p)).collect();
+        let f = fit(&a, &b, &FitOptions { diagnostics_limit: 10, ..Default::default() }).unwrap();
+        assert!(f.leave_one_out.is_none());
+        assert!(f.warnings.contains(&Warning::DiagnosticsSkipped { points: 20, limit: 10 }));
+    }
+
+    #[test]
+    fn duplicated_row_warns() {
+        let mut b = cloud(6);
+        b[4] = b[1];
+        let mut a: Vec<_> = b.iter().map(|&p| truth().apply(p)).collect();
+        a[4][0] += 0.1;
+        let f = fit(&a, &b, &FitOptions::default()).unwrap();
+        assert!(f.warnings.contains(&Warning::DuplicatePoint { frame: Frame::B, first: 1, second: 4 }));
+    }
+
+    #[test]
+    fn mirrored_frame_warns() {
+        let b = cloud(7);
+        let a: Vec<_> = b.iter().map(|&p| [p[0], -p[1], p[2]]).collect();
+        let f = fit(&a, &b, &FitOptions::default()).unwrap();
+        assert!(f.warnings.iter().any(|w| matches!(w, Warning::Reflection { .. })), "{:?}", f.warnings);
+        assert!((f.transform.rotation.determinant() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn unit_mix_up_warns() {
+        let b = cloud(5);
+        let a: Vec<_> = b.iter().map(|p| p.map(|c| c * 1000.0)).collect();
+        let f = fit(&a, &b, &FitOptions::default()).unwrap();
+        assert!(f.warnings.iter().any(|w| matches!(w, Warning::LargeScale { .. })));
+    }
+}

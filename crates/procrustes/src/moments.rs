@@ -1,0 +1,240 @@
+//! Weighted, centred first and second moments of the common points: everything the closed-form
+//! fit needs, gathered in one pass.
+//!
+//! Sums are taken in coordinates shifted by the first used point, so that offsets of 10⁷ (for
+//! example geocentric metres) do not cancel the spread away: the products then have the size of
+//! the spread, not of the offset.
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::error::{check_point, Frame};
+use crate::Error;
+
+/// Centred moments of the used points, `B → A`.
+#[derive(Clone, Debug)]
+pub(crate) struct Moments {
+    /// Number of points with a non-zero weight.
+    pub used: usize,
+    /// Index of the first used point, the shift origin.
+    pub first: usize,
+    /// Σw.
+    pub weight: f64,
+    /// The shift origins: the first used point in A and in B.
+    pub origin_a: Vector3<f64>,
+    pub origin_b: Vector3<f64>,
+    /// Weighted means relative to the origins.
+    pub mean_a: Vector3<f64>,
+    pub mean_b: Vector3<f64>,
+    /// Σw·(a−ā)(b−b̄)ᵀ, the cross-covariance F.
+    pub cross: Matrix3<f64>,
+    /// Σw·(a−ā)(a−ā)ᵀ and Σw·(b−b̄)(b−b̄)ᵀ.
+    pub cov_a: Matrix3<f64>,
+    pub cov_b: Matrix3<f64>,
+    /// Largest absolute coordinate of the used points, per frame: the magnitude that sets the
+    /// rounding floor of the input.
+    pub magnitude_a: f64,
+    pub magnitude_b: f64,
+}
+
+/// Validates the input and accumulates the moments in one pass.
+///
+/// # Errors
+/// Non-finite coordinates, invalid weights, and fewer than three used points.
+pub(crate) fn accumulate(
+    a: &[[f64; 3]],
+    b: &[[f64; 3]],
+    weights: Option<&[f64]>,
+) -> Result<Moments, Error> {
+    let mut first = None;
+    let (mut oa, mut ob) = (Vector3::zeros(), Vector3::zeros());
+    let mut sw = 0.0;
+    let (mut sa, mut sb) = (Vector3::zeros(), Vector3::zeros());
+    let (mut sab, mut saa, mut sbb) = (Matrix3::zeros(), Matrix3::zeros(), Matrix3::zeros());
+    let (mut mag_a, mut mag_b) = (0.0f64, 0.0f64);
+    let mut used = 0usize;
+    for (i, (pa, pb)) in a.iter().zip(b).enumerate() {
+        check_point(pa, Frame::A, i)?;
+        check_point(pb, Frame::B, i)?;
+        let w = match weights {
+            Some(ws) => {
+                let w = ws[i];
+                if !(w.is_finite() && w >= 0.0) {
+                    return Err(Error::InvalidWeight { point: i, weight: w });
+                }
+                w
+            }
+            None => 1.0,
+        };
+        if w == 0.0 {
+            continue;
+        }
+        let (va, vb) = (Vector3::from(*pa), Vector3::from(*pb));
+        if first.is_none() {
+            first = Some(i);
+            oa = va;
+            ob = vb;
+        }
+        mag_a = mag_a.max(va.amax());
+        mag_b = mag_b.max(vb.amax());
+        let (da, db) = (va - oa, vb - ob);
+        let (wa, wb) = (da * w, db * w);
+        sw += w;
+        sa += wa;
+        sb += wb;
+        sab += wa * db.transpose();
+        saa += wa * da.transpose();
+        sbb += wb * db.transpose();
+        used += 1;
+    }
+    let Some(first) = first else {
+        return Err(if a.is_empty() {
+            Error::TooFewPoints { found: 0 }
+        } else {
+            Error::AllWeightsZero
+        });
+    };
+    if used < 3 {
+        return Err(Error::TooFewUsedPoints { used });
+    }
+    let (mean_a, mean_b) = (sa / sw, sb / sw);
+    Ok(Moments {
+        used,
+        first,
+        weight: sw,
+        origin_a: oa,
+        origin_b: ob,
+        mean_a,
+        mean_b,
+        cross: sab - sa * mean_b.transpose(),
+        cov_a: saa - sa * mean_a.transpose(),
+        cov_b: sbb - sb * mean_b.transpose(),
+        magnitude_a: mag_a,
+        magnitude_b: mag_b,
+    })
+}
+
+impl Moments {
+    /// The moments with one used point taken out: an exact rank-one downdate of the centred
+    /// sums. Returns `None` when fewer than three points would remain.
+    pub fn without(&self, a: &[f64; 3], b: &[f64; 3], w: f64) -> Option<Moments> {
+        if self.used <= 3 {
+            return None;
+        }
+        let rest = self.weight - w;
+        let da = Vector3::from(*a) - self.origin_a - self.mean_a;
+        let db = Vector3::from(*b) - self.origin_b - self.mean_b;
+        let k = w * self.weight / rest;
+        Some(Moments {
+            used: self.used - 1,
+            weight: rest,
+            mean_a: self.mean_a - da * (w / rest),
+            mean_b: self.mean_b - db * (w / rest),
+            cross: self.cross - da * db.transpose() * k,
+            cov_a: self.cov_a - da * da.transpose() * k,
+            cov_b: self.cov_b - db * db.transpose() * k,
+            ..*self
+        })
+    }
+
+    /// The weighted centroid of the used points of B, in B's own coordinates.
+    pub fn centroid_b(&self) -> Vector3<f64> {
+        self.origin_b + self.mean_b
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn two_pass(a: &[[f64; 3]], b: &[[f64; 3]], w: &[f64]) -> (Matrix3<f64>, Matrix3<f64>) {
+        let sw: f64 = w.iter().sum();
+        let mean = |p: &[[f64; 3]]| {
+            p.iter()
+                .zip(w)
+                .fold(Vector3::zeros(), |s, (x, &wi)| s + Vector3::from(*x) * wi)
+                / sw
+        };
+        let (ma, mb) = (mean(a), mean(b));
+        let mut cross = Matrix3::zeros();
+        let mut cov_b = Matrix3::zeros();
+        for ((pa, pb), &wi) in a.iter().zip(b).zip(w) {
+            let (da, db) = (Vector3::from(*pa) - ma, Vector3::from(*pb) - mb);
+            cross += da * db.transpose() * wi;
+            cov_b += db * db.transpose() * wi;
+        }
+        (cross, cov_b)
+    }
+
+    fn sample() -> (Vec<[f64; 3]>, Vec<[f64; 3]>, Vec<f64>) {
+        let a: Vec<[f64; 3]> = (0..7)
+            .map(|i| {
+                let t = i as f64;
+                [t * 1.5 + 0.3, (t * 0.7).sin() * 4.0, t * t * 0.25 - 1.0]
+            })
+            .collect();
+        let b = a.iter().map(|p| [p[1] + 2.0, -p[0], p[2] * 1.1 + 0.05]).collect();
+        let w = vec![1.0, 0.0, 2.0, 0.5, 1.0, 3.0, 1.0];
+        (a, b, w)
+    }
+
+    #[test]
+    fn one_pass_matches_two_pass() {
+        let (a, b, w) = sample();
+        let m = accumulate(&a, &b, Some(&w)).unwrap();
+        let (cross, cov_b) = two_pass(&a, &b, &w);
+        assert!((m.cross - cross).amax() < 1e-12);
+        assert!((m.cov_b - cov_b).amax() < 1e-12);
+        assert_eq!(m.used, 6);
+        assert_eq!(m.weight, 8.5);
+        assert_eq!(m.first, 0);
+    }
+
+    #[test]
+    fn downdate_equals_refit_without_the_point() {
+        let (a, b, w) = sample();
+        let m = accumulate(&a, &b, Some(&w)).unwrap();
+        let k = 3;
+        let d = m.without(&a[k], &b[k], w[k]).unwrap();
+        let mut w2 = w.clone();
+        w2[k] = 0.0;
+        let (cross, cov_b) = two_pass(&a, &b, &w2);
+        assert!((d.cross - cross).amax() < 1e-12);
+        assert!((d.cov_b - cov_b).amax() < 1e-12);
+        let direct = accumulate(&a, &b, Some(&w2)).unwrap();
+        assert!(((d.origin_a + d.mean_a) - (direct.origin_a + direct.mean_a)).amax() < 1e-13);
+        assert_eq!(d.used, 5);
+    }
+
+    #[test]
+    fn validation_errors() {
+        let (a, b, _) = sample();
+        let mut bad = b.clone();
+        bad[4][0] = f64::NEG_INFINITY;
+        assert!(matches!(
+            accumulate(&a, &bad, None),
+            Err(Error::NonFinite { frame: Frame::B, point: 4, .. })
+        ));
+        let w = [1.0, 1.0, -0.5, 1.0, 1.0, 1.0, 1.0];
+        assert!(matches!(
+            accumulate(&a, &b, Some(&w)),
+            Err(Error::InvalidWeight { point: 2, .. })
+        ));
+        assert_eq!(accumulate(&a, &b, Some(&[0.0; 7])).unwrap_err(), Error::AllWeightsZero);
+        let w = [0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0];
+        assert_eq!(
+            accumulate(&a, &b, Some(&w)).unwrap_err(),
+            Error::TooFewUsedPoints { used: 2 }
+        );
+    }
+
+    #[test]
+    fn large_offsets_do_not_cancel_the_spread() {
+        // A unit cube 10⁷ away: naive raw sums would lose every digit of the spread.
+        let off = 1e7;
+        let cube: Vec<[f64; 3]> = (0..8)
+            .map(|i| [off + (i & 1) as f64, off + ((i >> 1) & 1) as f64, off + (i >> 2) as f64])
+            .collect();
+        let m = accumulate(&cube, &cube, None).unwrap();
+        assert!((m.cov_b - Matrix3::identity() * 2.0).amax() < 1e-12);
+    }
+}
