@@ -1,1 +1,107 @@
-fn main(){}
+//! Throughput of the fit for 10 to 10⁶ point pairs, against a baseline in the same run: one plain
+//! pass that reads every coordinate (the memory-speed floor). Criterion prints Melem/s (million
+//! point pairs per second); the summary at the end prints fit time over baseline time.
+//!
+//! Run with `cargo bench -p procrustes`.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use criterion::{criterion_group, BenchmarkId, Criterion, Throughput};
+use procrustes::rotation::CardanAngles;
+use procrustes::{fit, FitOptions, Similarity};
+
+const SIZES: [usize; 4] = [10, 1_000, 100_000, 1_000_000];
+
+fn data(n: usize) -> (Vec<[f64; 3]>, Vec<[f64; 3]>) {
+    let t = Similarity::new(
+        1.00001,
+        CardanAngles {
+            x: 1.0,
+            y: 2.0,
+            z: 89.0,
+        }
+        .to_matrix(),
+        [-1405.3, 1205.1, -4.4],
+    );
+    let b: Vec<[f64; 3]> = (0..n)
+        .map(|i| {
+            let x = i as f64;
+            [
+                4000.0 * (x * 0.618).sin(),
+                4000.0 * (x * 0.414).cos(),
+                600.0 * (x * 0.273).sin(),
+            ]
+        })
+        .collect();
+    let a = b
+        .iter()
+        .enumerate()
+        .map(|(i, &p)| t.apply(p).map(|c| c + 0.01 * ((i as f64) * 12.9898).sin()))
+        .collect();
+    (a, b)
+}
+
+fn baseline(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(p, q)| p[0] + p[1] + p[2] + q[0] + q[1] + q[2])
+        .sum()
+}
+
+fn bench(c: &mut Criterion) {
+    let mut group = c.benchmark_group("fit");
+    for n in SIZES {
+        let (a, b) = data(n);
+        group.throughput(Throughput::Elements(n as u64));
+        group.bench_with_input(BenchmarkId::new("baseline_read", n), &n, |z, _| {
+            z.iter(|| baseline(black_box(&a), black_box(&b)))
+        });
+        group.bench_with_input(BenchmarkId::new("similarity", n), &n, |z, _| {
+            z.iter(|| fit(black_box(&a), black_box(&b), &FitOptions::default()).unwrap())
+        });
+    }
+    group.finish();
+}
+
+/// Median seconds of `runs` calls.
+fn median(runs: usize, mut f: impl FnMut()) -> f64 {
+    let mut t: Vec<f64> = (0..runs)
+        .map(|_| {
+            let s = Instant::now();
+            f();
+            s.elapsed().as_secs_f64()
+        })
+        .collect();
+    t.sort_by(f64::total_cmp);
+    t[runs / 2]
+}
+
+fn summary() {
+    println!("\n  n        fit Mpairs/s   fit / baseline read   (diagnostics on up to 10^4)");
+    for n in SIZES {
+        let (a, b) = data(n);
+        let reps = (2_000_000 / n).max(1);
+        let runs = 15;
+        let tf = median(runs, || {
+            for _ in 0..reps {
+                black_box(fit(black_box(&a), black_box(&b), &FitOptions::default()).unwrap());
+            }
+        });
+        let tb = median(runs, || {
+            for _ in 0..reps {
+                black_box(baseline(black_box(&a), black_box(&b)));
+            }
+        });
+        let rate = (n * reps) as f64 / tf / 1e6;
+        println!("  {n:<8} {rate:>12.2}   {:>19.1}", tf / tb);
+    }
+}
+
+criterion_group!(benches, bench);
+
+fn main() {
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+    summary();
+}

@@ -7,14 +7,13 @@
 //! O(n) in all, not O(n²). For a point left out of the fit it is simply its `|d|`.
 //!
 //! Both diagnostics are skipped above [`crate::FitOptions::diagnostics_limit`] points (10⁴ by
-//! default): the refits then cost far more than the fit itself (one SVD and two eigen-
-//! decompositions per point, against a pass at memory speed), while with so many points one
-//! point's own influence on the fit, about p/n, is too small to make its leave-one-out residual
-//! differ from its plain residual.
+//! default). Each refit costs one 3×3 SVD, about a microsecond, so 10⁶ points would add a second
+//! to a fit that otherwise takes tens of milliseconds; and with that many points one point's own
+//! influence on the fit, about p/n, is too small to make its leave-one-out residual differ from
+//! its plain residual.
 
 use nalgebra::Vector3;
 
-use crate::geometry;
 use crate::moments::Moments;
 use crate::solve::solve;
 use crate::statistics::distance;
@@ -29,20 +28,18 @@ pub(crate) fn leave_one_out(
     model: Model,
     residuals: &[[f64; 3]],
 ) -> Vec<Option<f64>> {
-    let mut scratch = Vec::new();
     (0..a.len())
         .map(|i| {
             let w = weight(i);
             if w == 0.0 {
                 return Some(distance(&residuals[i]));
             }
-            let rest = m.without(&a[i], &b[i], w)?;
-            scratch.clear();
-            geometry::check(&rest, &mut scratch).ok()?;
-            let s = solve(&rest, model).ok()?;
+            // The solve's own rank test of F is enough here: it rejects a remainder that is
+            // collinear in either frame.
+            let s = solve(&m.without(&a[i], &b[i], w)?, model).ok()?;
             let t = &s.transform;
-            let pred = t.scale * (t.rotation * (Vector3::from(b[i]) - m.origin_b))
-                + s.shifted_translation;
+            let pred =
+                t.scale * (t.rotation * (Vector3::from(b[i]) - m.origin_b)) + s.shifted_translation;
             Some((pred - (Vector3::from(a[i]) - m.origin_a)).norm())
         })
         .collect()
@@ -85,13 +82,27 @@ mod tests {
 
     #[test]
     fn duplicates_are_found_in_any_order_and_ignore_excluded_points() {
-        let p = [[1.0, 2.0, 3.0], [0.0, 0.0, 0.0], [4.0, 5.0, 6.0], [-0.0, 0.0, 0.0], [1.0, 2.0, 3.0]];
+        let p = [
+            [1.0, 2.0, 3.0],
+            [0.0, 0.0, 0.0],
+            [4.0, 5.0, 6.0],
+            [-0.0, 0.0, 0.0],
+            [1.0, 2.0, 3.0],
+        ];
         let all = duplicates(&p, Frame::B, |_| true);
         assert_eq!(
             all,
             vec![
-                Warning::DuplicatePoint { frame: Frame::B, first: 1, second: 3 },
-                Warning::DuplicatePoint { frame: Frame::B, first: 0, second: 4 },
+                Warning::DuplicatePoint {
+                    frame: Frame::B,
+                    first: 1,
+                    second: 3
+                },
+                Warning::DuplicatePoint {
+                    frame: Frame::B,
+                    first: 0,
+                    second: 4
+                },
             ]
         );
         assert_eq!(duplicates(&p, Frame::B, |i| i != 4).len(), 1);

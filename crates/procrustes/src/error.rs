@@ -157,10 +157,9 @@ impl fmt::Display for Error {
                 f,
                 "frame A has {a} points and frame B has {b}; each common point needs both"
             ),
-            Error::WeightCountMismatch { weights, points } => write!(
-                f,
-                "{weights} weights were given for {points} common points"
-            ),
+            Error::WeightCountMismatch { weights, points } => {
+                write!(f, "{weights} weights were given for {points} common points")
+            }
             Error::NonFinite { frame, point, axis } => write!(
                 f,
                 "point {} in {frame}: the {axis} coordinate is not a finite number",
@@ -171,9 +170,9 @@ impl fmt::Display for Error {
                 "point {}: weight {weight} is not allowed; weights must be finite and ≥ 0",
                 point + 1
             ),
-            Error::AllWeightsZero => f.write_str(
-                "every weight is zero, so no point is left in the fit",
-            ),
+            Error::AllWeightsZero => {
+                f.write_str("every weight is zero, so no point is left in the fit")
+            }
             Error::InvalidScale { scale } => write!(
                 f,
                 "fixed scale {scale} is not allowed; it must be a positive finite factor"
@@ -221,21 +220,15 @@ impl std::error::Error for Error {}
 /// [`Error::NonFinite`] naming the first bad point of `frame`.
 pub(crate) fn check_finite(points: &[[f64; 3]], frame: Frame) -> Result<(), Error> {
     for (point, p) in points.iter().enumerate() {
-        check_point(p, frame, point)?;
+        if let Some(axis) = p.iter().position(|c| !c.is_finite()) {
+            return Err(Error::NonFinite {
+                frame,
+                point,
+                axis: Axis::ALL[axis],
+            });
+        }
     }
     Ok(())
-}
-
-#[inline]
-pub(crate) fn check_point(p: &[f64; 3], frame: Frame, point: usize) -> Result<(), Error> {
-    match p.iter().position(|c| !c.is_finite()) {
-        None => Ok(()),
-        Some(axis) => Err(Error::NonFinite {
-            frame,
-            point,
-            axis: Axis::ALL[axis],
-        }),
-    }
 }
 
 #[cfg(test)]
@@ -262,7 +255,11 @@ mod tests {
 
     #[test]
     fn check_finite_finds_first_bad_coordinate() {
-        let pts = [[0.0, 1.0, 2.0], [1.0, f64::NAN, 0.0], [f64::INFINITY, 0.0, 0.0]];
+        let pts = [
+            [0.0, 1.0, 2.0],
+            [1.0, f64::NAN, 0.0],
+            [f64::INFINITY, 0.0, 0.0],
+        ];
         assert_eq!(
             check_finite(&pts, Frame::A),
             Err(Error::NonFinite {

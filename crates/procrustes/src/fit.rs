@@ -4,9 +4,10 @@
 use nalgebra::Vector3;
 
 use crate::diagnostics::{duplicates, leave_one_out};
+use crate::error::check_finite;
 use crate::moments::accumulate;
 use crate::solve::solve;
-use crate::statistics::distance;
+use crate::statistics::{distance, Accumulator};
 use crate::uncertainty::uncertainty;
 use crate::warning::LARGE_SCALE_PPM;
 use crate::{geometry, Error, Frame, Model, Similarity, Statistics, Uncertainty, Warning};
@@ -122,15 +123,28 @@ pub fn fit(a: &[[f64; 3]], b: &[[f64; 3]], options: &FitOptions<'_>) -> Result<F
     let sr = t.rotation * t.scale;
     let mut transformed = Vec::with_capacity(n);
     let mut residuals = Vec::with_capacity(n);
+    let mut in_fit = Vec::with_capacity(n);
+    let (mut used_stats, mut all_stats) = (Accumulator::default(), Accumulator::default());
     let mut weighted_sq = 0.0;
     for (i, (pa, pb)) in a.iter().zip(b).enumerate() {
         let pred = sr * (Vector3::from(*pb) - ob) + solution.shifted_translation;
-        let e = pred - (Vector3::from(*pa) - oa);
-        weighted_sq += weight(i) * e.norm_squared();
+        let e: [f64; 3] = (pred - (Vector3::from(*pa) - oa)).into();
+        let w = weight(i);
+        all_stats.add(i, &e);
+        if w > 0.0 {
+            used_stats.add(i, &e);
+            weighted_sq += w * (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+        }
+        in_fit.push(w > 0.0);
         transformed.push((pred + oa).into());
-        residuals.push(e.into());
+        residuals.push(e);
     }
-    let in_fit: Vec<bool> = (0..n).map(|i| weight(i) > 0.0).collect();
+    let all = all_stats.finish();
+    if !(all.mean_error.is_finite()) {
+        // Only a point left out of the fit can get here with a bad coordinate.
+        check_finite(a, Frame::A)?;
+        check_finite(b, Frame::B)?;
+    }
     let redundancy = 3 * m.used - model.parameter_count();
     let sigma0 = (weighted_sq / redundancy as f64).sqrt();
     let uncertainty = uncertainty(&m, &t, model, sigma0)?;
@@ -159,8 +173,8 @@ pub fn fit(a: &[[f64; 3]], b: &[[f64; 3]], options: &FitOptions<'_>) -> Result<F
     Ok(Fit {
         model,
         transform: t,
-        used: Statistics::from_residuals(&residuals, |i| in_fit[i]),
-        all: Statistics::from_residuals(&residuals, |_| true),
+        used: used_stats.finish(),
+        all,
         transformed,
         residuals,
         in_fit,
@@ -181,13 +195,26 @@ mod tests {
         (0..n)
             .map(|i| {
                 let t = i as f64;
-                [1000.0 * (t * 0.9).sin(), 800.0 * (t * 1.7).cos(), 300.0 * (t * 0.4).sin() + t]
+                [
+                    1000.0 * (t * 0.9).sin(),
+                    800.0 * (t * 1.7).cos(),
+                    300.0 * (t * 0.4).sin() + t,
+                ]
             })
             .collect()
     }
 
     fn truth() -> Similarity {
-        Similarity::new(1.00002, CardanAngles { x: 2.0, y: -1.0, z: 75.0 }.to_matrix(), [500.0, -20.0, 3.0])
+        Similarity::new(
+            1.00002,
+            CardanAngles {
+                x: 2.0,
+                y: -1.0,
+                z: 75.0,
+            }
+            .to_matrix(),
+            [500.0, -20.0, 3.0],
+        )
     }
 
     #[test]
@@ -196,7 +223,15 @@ mod tests {
         let mut a: Vec<_> = b.iter().map(|&p| truth().apply(p)).collect();
         a[5][0] += 1.0; // a bumped nest
         let w = [1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0, 1.0];
-        let f = fit(&a, &b, &FitOptions { weights: Some(&w), ..Default::default() }).unwrap();
+        let f = fit(
+            &a,
+            &b,
+            &FitOptions {
+                weights: Some(&w),
+                ..Default::default()
+            },
+        )
+        .unwrap();
         assert!(f.used.max_distance < 1e-9, "{:?}", f.used);
         assert!((f.residuals[5][0] + 1.0).abs() < 1e-9);
         assert!((f.all.max_distance - 1.0).abs() < 1e-9);
@@ -222,7 +257,12 @@ mod tests {
 
     #[test]
     fn leave_one_out_is_none_where_the_rest_cannot_be_fitted() {
-        let b = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+        let b = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+        ];
         let a: Vec<_> = b.iter().map(|&p| truth().apply(p)).collect();
         let f = fit(&a, &b, &FitOptions::model(Model::Rigid)).unwrap();
         let loo = f.leave_one_out.unwrap();
@@ -243,14 +283,28 @@ mod tests {
         );
         let w = [1.0; 3];
         assert_eq!(
-            fit(&b, &b, &FitOptions { weights: Some(&w), ..Default::default() }).unwrap_err(),
-            Error::WeightCountMismatch { weights: 3, points: 4 }
+            fit(
+                &b,
+                &b,
+                &FitOptions {
+                    weights: Some(&w),
+                    ..Default::default()
+                }
+            )
+            .unwrap_err(),
+            Error::WeightCountMismatch {
+                weights: 3,
+                points: 4
+            }
         );
         assert!(matches!(
             fit(&b, &b, &FitOptions::model(Model::FixedScale(0.0))),
             Err(Error::InvalidScale { .. })
         ));
-        assert_eq!(fit(&[], &[], &FitOptions::default()).unwrap_err(), Error::TooFewPoints { found: 0 });
+        assert_eq!(
+            fit(&[], &[], &FitOptions::default()).unwrap_err(),
+            Error::TooFewPoints { found: 0 }
+        );
     }
 
     #[test]
@@ -268,9 +322,20 @@ mod tests {
     fn diagnostics_are_skipped_above_the_limit() {
         let b = cloud(20);
         let a: Vec<_> = b.iter().map(|&p| truth().apply(p)).collect();
-        let f = fit(&a, &b, &FitOptions { diagnostics_limit: 10, ..Default::default() }).unwrap();
+        let f = fit(
+            &a,
+            &b,
+            &FitOptions {
+                diagnostics_limit: 10,
+                ..Default::default()
+            },
+        )
+        .unwrap();
         assert!(f.leave_one_out.is_none());
-        assert!(f.warnings.contains(&Warning::DiagnosticsSkipped { points: 20, limit: 10 }));
+        assert!(f.warnings.contains(&Warning::DiagnosticsSkipped {
+            points: 20,
+            limit: 10
+        }));
     }
 
     #[test]
@@ -280,7 +345,11 @@ mod tests {
         let mut a: Vec<_> = b.iter().map(|&p| truth().apply(p)).collect();
         a[4][0] += 0.1;
         let f = fit(&a, &b, &FitOptions::default()).unwrap();
-        assert!(f.warnings.contains(&Warning::DuplicatePoint { frame: Frame::B, first: 1, second: 4 }));
+        assert!(f.warnings.contains(&Warning::DuplicatePoint {
+            frame: Frame::B,
+            first: 1,
+            second: 4
+        }));
     }
 
     #[test]
@@ -288,7 +357,13 @@ mod tests {
         let b = cloud(7);
         let a: Vec<_> = b.iter().map(|&p| [p[0], -p[1], p[2]]).collect();
         let f = fit(&a, &b, &FitOptions::default()).unwrap();
-        assert!(f.warnings.iter().any(|w| matches!(w, Warning::Reflection { .. })), "{:?}", f.warnings);
+        assert!(
+            f.warnings
+                .iter()
+                .any(|w| matches!(w, Warning::Reflection { .. })),
+            "{:?}",
+            f.warnings
+        );
         assert!((f.transform.rotation.determinant() - 1.0).abs() < 1e-12);
     }
 
@@ -297,6 +372,9 @@ mod tests {
         let b = cloud(5);
         let a: Vec<_> = b.iter().map(|p| p.map(|c| c * 1000.0)).collect();
         let f = fit(&a, &b, &FitOptions::default()).unwrap();
-        assert!(f.warnings.iter().any(|w| matches!(w, Warning::LargeScale { .. })));
+        assert!(f
+            .warnings
+            .iter()
+            .any(|w| matches!(w, Warning::LargeScale { .. })));
     }
 }

@@ -100,16 +100,31 @@ mod tests {
                 [1e6 + t, 2e6 + 2.0 * t, -3e5 - t]
             })
             .collect();
-        assert!(matches!(run(&p).0, Err(Error::Collinear { frame: Frame::B, used: 5, .. })));
+        assert!(matches!(
+            run(&p).0,
+            Err(Error::Collinear {
+                frame: Frame::B,
+                used: 5,
+                ..
+            })
+        ));
     }
 
     #[test]
     fn nearly_collinear_points_warn_with_a_conditioning_figure() {
-        let p = [[0.0, 0.0, 0.0], [1000.0, 0.0, 0.0], [2000.0, 1.0, 0.0], [3000.0, 0.0, 1.0]];
+        let p = [
+            [0.0, 0.0, 0.0],
+            [1000.0, 0.0, 0.0],
+            [2000.0, 1.0, 0.0],
+            [3000.0, 0.0, 1.0],
+        ];
         let (r, w) = run(&p);
         assert_eq!(r, Ok(()));
         let c = w.iter().find_map(|w| match w {
-            Warning::WeakGeometry { frame: Frame::B, conditioning } => Some(*conditioning),
+            Warning::WeakGeometry {
+                frame: Frame::B,
+                conditioning,
+            } => Some(*conditioning),
             _ => None,
         });
         assert!(c.is_some_and(|c| c > 1000.0 && c < 5000.0), "{w:?}");
@@ -117,15 +132,31 @@ mod tests {
 
     #[test]
     fn good_geometry_is_silent() {
-        let p = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let p = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ];
         assert_eq!(run(&p), (Ok(()), vec![]));
     }
 
     #[test]
     fn tiny_spread_against_the_magnitude_warns() {
-        let p = [[1e9, 0.0, 0.0], [1e9 + 1e-2, 0.0, 0.0], [1e9, 1e-2, 0.0], [1e9, 0.0, 1e-2]];
+        let p = [
+            [1e9, 0.0, 0.0],
+            [1e9 + 1e-2, 0.0, 0.0],
+            [1e9, 1e-2, 0.0],
+            [1e9, 0.0, 1e-2],
+        ];
         let (r, w) = run(&p);
         assert_eq!(r, Ok(()));
-        assert!(w.iter().any(|w| matches!(w, Warning::SmallSpread { frame: Frame::B, .. })));
+        assert!(w.iter().any(|w| matches!(
+            w,
+            Warning::SmallSpread {
+                frame: Frame::B,
+                ..
+            }
+        )));
     }
 }

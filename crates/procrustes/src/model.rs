@@ -3,22 +3,17 @@
 use crate::Error;
 
 /// The transform model fitted to the common points, always `B → A`: `a = S·R·b + T`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum Model {
     /// Seven parameters: rotation, translation and a free scale. The paper's method, and the
     /// default.
+    #[default]
     Similarity,
     /// Six parameters: rotation and translation, scale fixed at 1 (the paper's "centre method").
     Rigid,
     /// Six parameters with the scale fixed at a given factor, for example from temperature
     /// compensation.
     FixedScale(f64),
-}
-
-impl Default for Model {
-    fn default() -> Self {
-        Model::Similarity
-    }
 }
 
 impl Model {

@@ -7,7 +7,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::error::{check_point, Frame};
+use crate::error::{check_finite, Frame};
 use crate::Error;
 
 /// Centred moments of the used points, `B → A`.
@@ -30,13 +30,51 @@ pub(crate) struct Moments {
     /// Σw·(a−ā)(a−ā)ᵀ and Σw·(b−b̄)(b−b̄)ᵀ.
     pub cov_a: Matrix3<f64>,
     pub cov_b: Matrix3<f64>,
-    /// Largest absolute coordinate of the used points, per frame: the magnitude that sets the
-    /// rounding floor of the input.
+    /// Bound on the largest absolute coordinate of the used points, per frame (within a factor
+    /// √3): the magnitude that sets the rounding floor of the input.
     pub magnitude_a: f64,
     pub magnitude_b: f64,
 }
 
+/// Running sums of the accumulation, as plain scalars so the loop stays in registers.
+#[derive(Default)]
+struct Sums {
+    w: f64,
+    a: [f64; 3],
+    b: [f64; 3],
+    ab: [f64; 9],
+    aa: [f64; 6],
+    bb: [f64; 6],
+}
+
+impl Sums {
+    #[inline(always)]
+    fn add(&mut self, w: f64, d: &[f64; 3], e: &[f64; 3]) {
+        let wd = [w * d[0], w * d[1], w * d[2]];
+        let we = [w * e[0], w * e[1], w * e[2]];
+        self.w += w;
+        for r in 0..3 {
+            self.a[r] += wd[r];
+            self.b[r] += we[r];
+            for c in 0..3 {
+                self.ab[3 * r + c] += wd[r] * e[c];
+            }
+        }
+        for (k, (r, c)) in UPPER.iter().enumerate() {
+            self.aa[k] += wd[*r] * d[*c];
+            self.bb[k] += we[*r] * e[*c];
+        }
+    }
+}
+
+/// Index pairs of the upper triangle of a symmetric 3×3 matrix, row by row.
+const UPPER: [(usize, usize); 6] = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
+
 /// Validates the input and accumulates the moments in one pass.
+///
+/// Coordinates are checked through the sums: a NaN or infinite coordinate of a used point makes
+/// them non-finite, and only then are the points scanned to name it. Points with weight 0 are
+/// checked by the residual pass.
 ///
 /// # Errors
 /// Non-finite coordinates, invalid weights, and fewer than three used points.
@@ -45,47 +83,52 @@ pub(crate) fn accumulate(
     b: &[[f64; 3]],
     weights: Option<&[f64]>,
 ) -> Result<Moments, Error> {
+    // Find the shift origin first, so the hot loop below has no branch on it.
+    let weight = |i: usize| -> Result<f64, Error> {
+        let w = weights.map_or(1.0, |ws| ws[i]);
+        if w.is_finite() && w >= 0.0 {
+            Ok(w)
+        } else {
+            Err(Error::InvalidWeight {
+                point: i,
+                weight: w,
+            })
+        }
+    };
     let mut first = None;
-    let (mut oa, mut ob) = (Vector3::zeros(), Vector3::zeros());
-    let mut sw = 0.0;
-    let (mut sa, mut sb) = (Vector3::zeros(), Vector3::zeros());
-    let (mut sab, mut saa, mut sbb) = (Matrix3::zeros(), Matrix3::zeros(), Matrix3::zeros());
-    let (mut mag_a, mut mag_b) = (0.0f64, 0.0f64);
+    for i in 0..a.len() {
+        if weight(i)? > 0.0 {
+            first = Some(i);
+            break;
+        }
+    }
+    let (oa, ob) = match first {
+        Some(i) => (Vector3::from(a[i]), Vector3::from(b[i])),
+        None => (Vector3::zeros(), Vector3::zeros()),
+    };
+    // Plain scalar sums: Σw, Σw·a, Σw·b, Σw·a·bᵀ, and the upper triangles of Σw·a·aᵀ and Σw·b·bᵀ.
+    let mut s = Sums::default();
+    let (mut far_a, mut far_b) = (0.0f64, 0.0f64);
     let mut used = 0usize;
     for (i, (pa, pb)) in a.iter().zip(b).enumerate() {
-        check_point(pa, Frame::A, i)?;
-        check_point(pb, Frame::B, i)?;
-        let w = match weights {
-            Some(ws) => {
-                let w = ws[i];
-                if !(w.is_finite() && w >= 0.0) {
-                    return Err(Error::InvalidWeight { point: i, weight: w });
-                }
-                w
-            }
-            None => 1.0,
-        };
+        let w = weight(i)?;
         if w == 0.0 {
             continue;
         }
-        let (va, vb) = (Vector3::from(*pa), Vector3::from(*pb));
-        if first.is_none() {
-            first = Some(i);
-            oa = va;
-            ob = vb;
-        }
-        mag_a = mag_a.max(va.amax());
-        mag_b = mag_b.max(vb.amax());
-        let (da, db) = (va - oa, vb - ob);
-        let (wa, wb) = (da * w, db * w);
-        sw += w;
-        sa += wa;
-        sb += wb;
-        sab += wa * db.transpose();
-        saa += wa * da.transpose();
-        sbb += wb * db.transpose();
+        let d = [pa[0] - oa.x, pa[1] - oa.y, pa[2] - oa.z];
+        let e = [pb[0] - ob.x, pb[1] - ob.y, pb[2] - ob.z];
+        s.add(w, &d, &e);
+        let (ra, rb) = (
+            d[0] * d[0] + d[1] * d[1] + d[2] * d[2],
+            e[0] * e[0] + e[1] * e[1] + e[2] * e[2],
+        );
+        far_a = if ra > far_a { ra } else { far_a };
+        far_b = if rb > far_b { rb } else { far_b };
         used += 1;
     }
+    let sym = |u: &[f64; 6]| Matrix3::new(u[0], u[1], u[2], u[1], u[3], u[4], u[2], u[4], u[5]);
+    let (sw, sa, sb) = (s.w, Vector3::from(s.a), Vector3::from(s.b));
+    let (sab, saa, sbb) = (Matrix3::from_row_slice(&s.ab), sym(&s.aa), sym(&s.bb));
     let Some(first) = first else {
         return Err(if a.is_empty() {
             Error::TooFewPoints { found: 0 }
@@ -93,6 +136,10 @@ pub(crate) fn accumulate(
             Error::AllWeightsZero
         });
     };
+    if !(saa.trace() + sbb.trace() + oa.amax() + ob.amax()).is_finite() {
+        check_finite(a, Frame::A)?;
+        check_finite(b, Frame::B)?;
+    }
     if used < 3 {
         return Err(Error::TooFewUsedPoints { used });
     }
@@ -108,8 +155,8 @@ pub(crate) fn accumulate(
         cross: sab - sa * mean_b.transpose(),
         cov_a: saa - sa * mean_a.transpose(),
         cov_b: sbb - sb * mean_b.transpose(),
-        magnitude_a: mag_a,
-        magnitude_b: mag_b,
+        magnitude_a: oa.amax() + far_a.sqrt(),
+        magnitude_b: ob.amax() + far_b.sqrt(),
     })
 }
 
@@ -172,7 +219,10 @@ mod tests {
                 [t * 1.5 + 0.3, (t * 0.7).sin() * 4.0, t * t * 0.25 - 1.0]
             })
             .collect();
-        let b = a.iter().map(|p| [p[1] + 2.0, -p[0], p[2] * 1.1 + 0.05]).collect();
+        let b = a
+            .iter()
+            .map(|p| [p[1] + 2.0, -p[0], p[2] * 1.1 + 0.05])
+            .collect();
         let w = vec![1.0, 0.0, 2.0, 0.5, 1.0, 3.0, 1.0];
         (a, b, w)
     }
@@ -212,14 +262,21 @@ mod tests {
         bad[4][0] = f64::NEG_INFINITY;
         assert!(matches!(
             accumulate(&a, &bad, None),
-            Err(Error::NonFinite { frame: Frame::B, point: 4, .. })
+            Err(Error::NonFinite {
+                frame: Frame::B,
+                point: 4,
+                ..
+            })
         ));
         let w = [1.0, 1.0, -0.5, 1.0, 1.0, 1.0, 1.0];
         assert!(matches!(
             accumulate(&a, &b, Some(&w)),
             Err(Error::InvalidWeight { point: 2, .. })
         ));
-        assert_eq!(accumulate(&a, &b, Some(&[0.0; 7])).unwrap_err(), Error::AllWeightsZero);
+        assert_eq!(
+            accumulate(&a, &b, Some(&[0.0; 7])).unwrap_err(),
+            Error::AllWeightsZero
+        );
         let w = [0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0];
         assert_eq!(
             accumulate(&a, &b, Some(&w)).unwrap_err(),
@@ -232,7 +289,13 @@ mod tests {
         // A unit cube 10⁷ away: naive raw sums would lose every digit of the spread.
         let off = 1e7;
         let cube: Vec<[f64; 3]> = (0..8)
-            .map(|i| [off + (i & 1) as f64, off + ((i >> 1) & 1) as f64, off + (i >> 2) as f64])
+            .map(|i| {
+                [
+                    off + (i & 1) as f64,
+                    off + ((i >> 1) & 1) as f64,
+                    off + (i >> 2) as f64,
+                ]
+            })
             .collect();
         let m = accumulate(&cube, &cube, None).unwrap();
         assert!((m.cov_b - Matrix3::identity() * 2.0).amax() < 1e-12);

@@ -140,7 +140,11 @@ mod tests {
 
     #[test]
     fn matrix_matches_the_closed_form_with_corrected_c1() {
-        let e = CardanAngles { x: 10.0, y: -20.0, z: 30.0 };
+        let e = CardanAngles {
+            x: 10.0,
+            y: -20.0,
+            z: 30.0,
+        };
         let r = e.to_matrix();
         let (sx, cx) = 10f64.to_radians().sin_cos();
         let (sy, cy) = (-20f64).to_radians().sin_cos();
@@ -166,7 +170,10 @@ mod tests {
                 for z in [-180.0 + 1e-9, -10.0, 0.0, 120.0, 180.0 - 1e-9] {
                     let e = CardanAngles { x, y, z };
                     let back = CardanAngles::from_matrix(&e.to_matrix());
-                    assert!(close(&back.to_matrix(), &e.to_matrix(), 1e-13), "{e:?} {back:?}");
+                    assert!(
+                        close(&back.to_matrix(), &e.to_matrix(), 1e-13),
+                        "{e:?} {back:?}"
+                    );
                 }
             }
         }
@@ -174,7 +181,11 @@ mod tests {
 
     #[test]
     fn gimbal_lock_keeps_the_matrix() {
-        let e = CardanAngles { x: 25.0, y: 90.0, z: 40.0 };
+        let e = CardanAngles {
+            x: 25.0,
+            y: 90.0,
+            z: 40.0,
+        };
         let back = CardanAngles::from_matrix(&e.to_matrix());
         assert!(back.is_gimbal_locked());
         assert_eq!(back.x, 0.0);
@@ -183,7 +194,11 @@ mod tests {
 
     #[test]
     fn rate_matrix_matches_finite_differences() {
-        let e = CardanAngles { x: 12.0, y: -33.0, z: 71.0 };
+        let e = CardanAngles {
+            x: 12.0,
+            y: -33.0,
+            z: 71.0,
+        };
         let r = e.to_matrix();
         let h = 1e-6_f64;
         let big_e = e.rate_matrix();
@@ -205,7 +220,12 @@ mod tests {
 
     #[test]
     fn quaternion_and_axis_angle_of_known_rotation() {
-        let r = CardanAngles { x: 0.0, y: 0.0, z: 90.0 }.to_matrix();
+        let r = CardanAngles {
+            x: 0.0,
+            y: 0.0,
+            z: 90.0,
+        }
+        .to_matrix();
         let q = Quaternion::from_matrix(&r);
         let h = 0.5f64.sqrt();
         assert!((q.w - h).abs() < 1e-15 && (q.z - h).abs() < 1e-15);
@@ -219,12 +239,18 @@ mod tests {
 
     #[test]
     fn quaternion_near_180_degrees_keeps_w_non_negative() {
-        let r = CardanAngles { x: 179.9999, y: 0.0, z: 0.0 }.to_matrix();
+        let r = CardanAngles {
+            x: 179.9999,
+            y: 0.0,
+            z: 0.0,
+        }
+        .to_matrix();
         let q = Quaternion::from_matrix(&r);
         assert!(q.w >= 0.0);
         assert!((q.x.abs() - 1.0).abs() < 1e-9);
-        let rebuilt = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z))
-            .to_rotation_matrix();
+        let rebuilt =
+            UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z))
+                .to_rotation_matrix();
         assert!(close(rebuilt.matrix(), &r, 1e-13));
     }
 }

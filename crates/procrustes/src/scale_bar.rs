@@ -118,10 +118,25 @@ mod tests {
     #[test]
     fn similarity_scales_every_bar_by_s() {
         let s = 1.0 + 20e-6;
-        let t = Similarity::new(s, CardanAngles { x: 3.0, y: 4.0, z: 5.0 }.to_matrix(), [1e3, 2e3, 3e3]);
+        let t = Similarity::new(
+            s,
+            CardanAngles {
+                x: 3.0,
+                y: 4.0,
+                z: 5.0,
+            }
+            .to_matrix(),
+            [1e3, 2e3, 3e3],
+        );
         let bars = [
-            ScaleBar { end_1: [0.0; 3], end_2: [1001.573, 0.0, 0.0] },
-            ScaleBar { end_1: [10.0, 10.0, 10.0], end_2: [10.0, 1011.563, 10.0] },
+            ScaleBar {
+                end_1: [0.0; 3],
+                end_2: [1001.573, 0.0, 0.0],
+            },
+            ScaleBar {
+                end_1: [10.0, 10.0, 10.0],
+                end_2: [10.0, 1011.563, 10.0],
+            },
         ];
         let c = check_scale_bars(&t, &bars, 1001.573).unwrap();
         assert!((c.raw.errors[0]).abs() < 1e-12);
@@ -132,11 +147,23 @@ mod tests {
 
     #[test]
     fn bad_input_is_named() {
-        let ok = ScaleBar { end_1: [0.0; 3], end_2: [1.0, 0.0, 0.0] };
-        let bad = ScaleBar { end_1: [0.0; 3], end_2: [1.0, f64::NAN, 0.0] };
+        let ok = ScaleBar {
+            end_1: [0.0; 3],
+            end_2: [1.0, 0.0, 0.0],
+        };
+        let bad = ScaleBar {
+            end_1: [0.0; 3],
+            end_2: [1.0, f64::NAN, 0.0],
+        };
         let id = Similarity::identity();
-        assert_eq!(check_scale_bars(&id, &[ok, bad], 1.0).unwrap_err(), Error::NonFiniteBarEnd { bar: 1 });
+        assert_eq!(
+            check_scale_bars(&id, &[ok, bad], 1.0).unwrap_err(),
+            Error::NonFiniteBarEnd { bar: 1 }
+        );
         assert_eq!(check_scale_bars(&id, &[], 1.0).unwrap_err(), Error::NoBars);
-        assert!(matches!(check_scale_bars(&id, &[ok], -1.0), Err(Error::InvalidNominalLength { .. })));
+        assert!(matches!(
+            check_scale_bars(&id, &[ok], -1.0),
+            Err(Error::InvalidNominalLength { .. })
+        ));
     }
 }

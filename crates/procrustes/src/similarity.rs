@@ -103,7 +103,12 @@ mod tests {
     use super::*;
 
     fn sample() -> Similarity {
-        let r = CardanAngles { x: 31.0, y: -12.0, z: 170.0 }.to_matrix();
+        let r = CardanAngles {
+            x: 31.0,
+            y: -12.0,
+            z: 170.0,
+        }
+        .to_matrix();
         Similarity::new(0.99995, r, [1.2e6, -3.4e5, 812.25])
     }
 
@@ -114,7 +119,10 @@ mod tests {
             let a = t.apply(b);
             let back = t.inverse().apply(a);
             for k in 0..3 {
-                assert!((back[k] - b[k]).abs() <= 1e-9 * (1.0 + b[k].abs()), "{b:?} {back:?}");
+                assert!(
+                    (back[k] - b[k]).abs() <= 1e-9 * (1.0 + b[k].abs()),
+                    "{b:?} {back:?}"
+                );
             }
         }
         let ii = t.inverse().inverse();
@@ -132,15 +140,24 @@ mod tests {
         for k in 0..3 {
             assert!((h[k] - a[k]).abs() < 1e-9);
         }
-        assert_eq!(m.row(3).iter().copied().collect::<Vec<_>>(), vec![0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(
+            m.row(3).iter().copied().collect::<Vec<_>>(),
+            vec![0.0, 0.0, 0.0, 1.0]
+        );
     }
 
     #[test]
     fn apply_all_names_bad_point() {
         let t = sample();
         let err = t.apply_all(&[[0.0; 3], [0.0, 0.0, f64::NAN]]).unwrap_err();
-        assert_eq!(err.to_string(), "point 2 in frame B: the z coordinate is not a finite number");
-        assert_eq!(t.apply_all(&[[1.0, 2.0, 3.0]]).unwrap(), vec![t.apply([1.0, 2.0, 3.0])]);
+        assert_eq!(
+            err.to_string(),
+            "point 2 in frame B: the z coordinate is not a finite number"
+        );
+        assert_eq!(
+            t.apply_all(&[[1.0, 2.0, 3.0]]).unwrap(),
+            vec![t.apply([1.0, 2.0, 3.0])]
+        );
     }
 
     #[test]

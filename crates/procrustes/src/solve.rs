@@ -43,7 +43,9 @@ pub(crate) fn solve(m: &Moments, model: Model) -> Result<Solution, Error> {
         what: "SVD did not converge",
     })?;
     let (Some(u), Some(v_t)) = (svd.u, svd.v_t) else {
-        return Err(Error::Numerical { what: "SVD returned no vectors" });
+        return Err(Error::Numerical {
+            what: "SVD returned no vectors",
+        });
     };
     let sv = svd.singular_values;
     if sv.iter().any(|s| !(s.is_finite() && *s >= 0.0))
@@ -51,7 +53,9 @@ pub(crate) fn solve(m: &Moments, model: Model) -> Result<Solution, Error> {
         || orthogonality_error(&v_t) > SVD_CHECK
         || (u * Matrix3::from_diagonal(&sv) * v_t - f).amax() > SVD_CHECK
     {
-        return Err(Error::Numerical { what: "SVD failed its orthogonality or reconstruction check" });
+        return Err(Error::Numerical {
+            what: "SVD failed its orthogonality or reconstruction check",
+        });
     }
     let mut order = [0usize, 1, 2];
     order.sort_by(|&i, &j| sv[j].total_cmp(&sv[i]));
@@ -100,12 +104,27 @@ mod tests {
     use crate::rotation::CardanAngles;
 
     fn tetra() -> Vec<[f64; 3]> {
-        vec![[0.0, 0.0, 0.0], [3.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 1.0], [1.0, 1.0, 1.0]]
+        vec![
+            [0.0, 0.0, 0.0],
+            [3.0, 0.0, 0.0],
+            [0.0, 2.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [1.0, 1.0, 1.0],
+        ]
     }
 
     #[test]
     fn recovers_an_exact_similarity() {
-        let t = Similarity::new(2.5, CardanAngles { x: 10.0, y: 20.0, z: 30.0 }.to_matrix(), [1.0, -2.0, 3.0]);
+        let t = Similarity::new(
+            2.5,
+            CardanAngles {
+                x: 10.0,
+                y: 20.0,
+                z: 30.0,
+            }
+            .to_matrix(),
+            [1.0, -2.0, 3.0],
+        );
         let b = tetra();
         let a: Vec<_> = b.iter().map(|&p| t.apply(p)).collect();
         let s = solve(&accumulate(&a, &b, None).unwrap(), Model::Similarity).unwrap();
@@ -126,7 +145,12 @@ mod tests {
 
     #[test]
     fn planar_points_are_not_called_a_reflection() {
-        let b = vec![[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]];
+        let b = vec![
+            [0.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [1.0, 1.0, 0.0],
+        ];
         let a = b.clone();
         let s = solve(&accumulate(&a, &b, None).unwrap(), Model::Similarity).unwrap();
         assert!((s.transform.rotation - Matrix3::identity()).amax() < 1e-14);
@@ -137,8 +161,18 @@ mod tests {
     #[test]
     fn unrelated_lists_that_fix_no_rotation_are_an_error() {
         // Both frames are spread, but A is exactly uncorrelated with B: F = 0.
-        let b = vec![[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]];
-        let a = vec![[1.0, 1.0, 0.0], [1.0, 1.0, 0.0], [-1.0, -1.0, 0.0], [-1.0, -1.0, 0.0]];
+        let b = vec![
+            [1.0, 0.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, -1.0, 0.0],
+        ];
+        let a = vec![
+            [1.0, 1.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [-1.0, -1.0, 0.0],
+            [-1.0, -1.0, 0.0],
+        ];
         assert_eq!(
             solve(&accumulate(&a, &b, None).unwrap(), Model::Similarity).unwrap_err(),
             Error::IndeterminateRotation

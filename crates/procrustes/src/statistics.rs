@@ -30,29 +30,51 @@ pub struct Statistics {
 impl Statistics {
     /// Statistics over the residuals whose index passes `include`.
     pub fn from_residuals(residuals: &[[f64; 3]], include: impl Fn(usize) -> bool) -> Statistics {
-        let mut sum = [0.0; 3];
-        let mut max_abs = [0.0f64; 3];
-        let (mut max_distance, mut worst_point, mut count) = (0.0f64, None, 0usize);
+        let mut acc = Accumulator::default();
         for (i, e) in residuals.iter().enumerate().filter(|(i, _)| include(*i)) {
-            for k in 0..3 {
-                sum[k] += e[k] * e[k];
-                max_abs[k] = max_abs[k].max(e[k].abs());
-            }
-            let d = distance(e);
-            if worst_point.is_none() || d > max_distance {
-                max_distance = d;
-                worst_point = Some(i);
-            }
-            count += 1;
+            acc.add(i, e);
         }
-        let n = count.max(1) as f64;
+        acc.finish()
+    }
+}
+
+/// Running sums for [`Statistics`], so the fit can gather them in its residual pass.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Accumulator {
+    sum: [f64; 3],
+    max_abs: [f64; 3],
+    max_sq: f64,
+    worst_point: Option<usize>,
+    count: usize,
+}
+
+impl Accumulator {
+    #[inline]
+    pub fn add(&mut self, i: usize, e: &[f64; 3]) {
+        for k in 0..3 {
+            self.sum[k] += e[k] * e[k];
+            let m = e[k].abs();
+            if m > self.max_abs[k] {
+                self.max_abs[k] = m;
+            }
+        }
+        let d2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+        if d2 > self.max_sq || self.worst_point.is_none() {
+            self.max_sq = d2;
+            self.worst_point = Some(i);
+        }
+        self.count += 1;
+    }
+
+    pub fn finish(&self) -> Statistics {
+        let n = self.count.max(1) as f64;
         Statistics {
-            count,
-            mean_error: ((sum[0] + sum[1] + sum[2]) / (3.0 * n)).sqrt(),
-            rms: sum.map(|s| (s / n).sqrt()),
-            max_abs,
-            max_distance,
-            worst_point,
+            count: self.count,
+            mean_error: ((self.sum[0] + self.sum[1] + self.sum[2]) / (3.0 * n)).sqrt(),
+            rms: self.sum.map(|s| (s / n).sqrt()),
+            max_abs: self.max_abs,
+            max_distance: self.max_sq.sqrt(),
+            worst_point: self.worst_point,
         }
     }
 }
@@ -105,7 +127,12 @@ mod tests {
 
     #[test]
     fn closed_form_statistics() {
-        let e = [[3.0, 0.0, 0.0], [0.0, -4.0, 0.0], [0.0, 0.0, 12.0], [100.0, 100.0, 100.0]];
+        let e = [
+            [3.0, 0.0, 0.0],
+            [0.0, -4.0, 0.0],
+            [0.0, 0.0, 12.0],
+            [100.0, 100.0, 100.0],
+        ];
         let s = Statistics::from_residuals(&e, |i| i < 3);
         assert_eq!(s.count, 3);
         assert!((s.mean_error - ((9.0 + 16.0 + 144.0) / 9.0f64).sqrt()).abs() < 1e-15);
@@ -124,11 +151,18 @@ mod tests {
 
     #[test]
     fn score_checks_its_input() {
-        assert!(matches!(score(&[[0.0; 3]], &[]), Err(Error::LengthMismatch { a: 0, b: 1 })));
+        assert!(matches!(
+            score(&[[0.0; 3]], &[]),
+            Err(Error::LengthMismatch { a: 0, b: 1 })
+        ));
         assert_eq!(score(&[], &[]).unwrap_err(), Error::NoPoints);
         assert!(matches!(
             score(&[[0.0, f64::NAN, 0.0]], &[[0.0; 3]]),
-            Err(Error::NonFinite { frame: Frame::B, point: 0, .. })
+            Err(Error::NonFinite {
+                frame: Frame::B,
+                point: 0,
+                ..
+            })
         ));
     }
 }

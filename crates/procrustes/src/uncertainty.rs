@@ -82,7 +82,8 @@ pub(crate) fn uncertainty(
     let t_rot = cx * cov_rot;
     cov.fixed_view_mut::<3, 3>(0, 0).copy_from(&cov_t);
     cov.fixed_view_mut::<3, 3>(0, 3).copy_from(&t_rot);
-    cov.fixed_view_mut::<3, 3>(3, 0).copy_from(&t_rot.transpose());
+    cov.fixed_view_mut::<3, 3>(3, 0)
+        .copy_from(&t_rot.transpose());
     cov.fixed_view_mut::<3, 3>(3, 3).copy_from(&cov_rot);
 
     let sd = |v: f64| v.max(0.0).sqrt();
@@ -112,7 +113,14 @@ mod tests {
     #[test]
     fn translation_sigma_at_the_centroid_is_sigma0_over_root_n() {
         // Points centred on B's origin: no lever arm, so σ(T) = σ0/√n exactly.
-        let b = [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, -2.0, 0.0], [0.0, 0.0, 3.0], [0.0, 0.0, -3.0]];
+        let b = [
+            [1.0, 0.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, 2.0, 0.0],
+            [0.0, -2.0, 0.0],
+            [0.0, 0.0, 3.0],
+            [0.0, 0.0, -3.0],
+        ];
         let m = accumulate(&b, &b, None).unwrap();
         let u = uncertainty(&m, &Similarity::identity(), Model::Similarity, 0.01).unwrap();
         for k in 0..3 {
@@ -129,8 +137,18 @@ mod tests {
 
     #[test]
     fn gimbal_lock_withholds_cardan_sigma() {
-        let b = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 1.0, 1.0]];
-        let r = crate::rotation::CardanAngles { x: 0.0, y: 90.0, z: 10.0 }.to_matrix();
+        let b = [
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [1.0, 1.0, 1.0],
+        ];
+        let r = crate::rotation::CardanAngles {
+            x: 0.0,
+            y: 90.0,
+            z: 10.0,
+        }
+        .to_matrix();
         let t = Similarity::new(1.0, r, [0.0; 3]);
         let m = accumulate(&b, &b, None).unwrap();
         let u = uncertainty(&m, &t, Model::Rigid, 1.0).unwrap();

@@ -72,7 +72,11 @@ impl fmt::Display for Sig {
         let x = self.0;
         let mag = x.abs();
         if !(1e-3..1e6).contains(&mag) {
-            return if x == 0.0 { f.write_str("0") } else { write!(f, "{x:.2e}") };
+            return if x == 0.0 {
+                f.write_str("0")
+            } else {
+                write!(f, "{x:.2e}")
+            };
         }
         let decimals = (2 - mag.log10().floor() as i32).max(0) as usize;
         write!(f, "{x:.decimals$}")
@@ -89,7 +93,10 @@ impl fmt::Display for Warning {
                  coordinate may have the wrong sign; the result shown is the best proper rotation",
                 Sig(*ratio)
             ),
-            Warning::WeakGeometry { frame, conditioning } => write!(
+            Warning::WeakGeometry {
+                frame,
+                conditioning,
+            } => write!(
                 f,
                 "the points are nearly collinear in {frame} (spread along the line \
                  {}× the spread off it): the rotation about that line is weakly determined",
@@ -151,8 +158,12 @@ mod tests {
             ratio: 1e10,
         };
         assert!(s.to_string().contains("about 6 of 16"), "{s}");
-        assert!(Warning::LargeScale { ppm: 999000.0 }.to_string().contains("999000 ppm"));
-        assert!(Warning::LargeScale { ppm: 2.5e7 }.to_string().contains("2.50e7 ppm"));
+        assert!(Warning::LargeScale { ppm: 999000.0 }
+            .to_string()
+            .contains("999000 ppm"));
+        assert!(Warning::LargeScale { ppm: 2.5e7 }
+            .to_string()
+            .contains("2.50e7 ppm"));
         assert_eq!(Sig(0.012345).to_string(), "0.0123");
         assert_eq!(Sig(123.456).to_string(), "123");
     }

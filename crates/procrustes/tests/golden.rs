@@ -29,13 +29,30 @@ fn tag(w: &Warning) -> &'static str {
 }
 
 fn close(what: &str, got: f64, want: f64, tol: f64) {
-    assert!((got - want).abs() <= tol, "{what}: {got} against {want} (tolerance {tol})");
+    assert!(
+        (got - want).abs() <= tol,
+        "{what}: {got} against {want} (tolerance {tol})"
+    );
 }
 
 fn check_statistics(name: &str, s: &procrustes::Statistics, want: &Value, tol: f64) {
-    assert_eq!(s.count as u64, want["count"].as_u64().unwrap(), "{name} count");
-    close(&format!("{name} M"), s.mean_error, want["mean_error"].as_f64().unwrap(), tol);
-    close(&format!("{name} max |d|"), s.max_distance, want["max_distance"].as_f64().unwrap(), tol);
+    assert_eq!(
+        s.count as u64,
+        want["count"].as_u64().unwrap(),
+        "{name} count"
+    );
+    close(
+        &format!("{name} M"),
+        s.mean_error,
+        want["mean_error"].as_f64().unwrap(),
+        tol,
+    );
+    close(
+        &format!("{name} max |d|"),
+        s.max_distance,
+        want["max_distance"].as_f64().unwrap(),
+        tol,
+    );
     let (rms, max) = (common::vec3(&want["rms"]), common::vec3(&want["max_abs"]));
     for k in 0..3 {
         close(&format!("{name} rms[{k}]"), s.rms[k], rms[k], tol);
@@ -59,34 +76,70 @@ fn check_case(g: &Value) -> Fit {
     let t_len = tol["length"].as_f64().unwrap();
     let t_rot = tol["rotation"].as_f64().unwrap();
     let t_s = tol["scale"].as_f64().unwrap();
-    close(&format!("{name} S"), f.transform.scale, x["scale"].as_f64().unwrap(), t_s);
+    close(
+        &format!("{name} S"),
+        f.transform.scale,
+        x["scale"].as_f64().unwrap(),
+        t_s,
+    );
     let dr = (f.transform.rotation - common::matrix(&x["rotation"])).amax();
     assert!(dr <= t_rot, "{name} R differs by {dr}");
     let tt = common::vec3(&x["translation"]);
-    let magnitude = common::points(&g["b"]).iter().flatten().fold(1.0f64, |m, c| m.max(c.abs()));
+    let magnitude = common::points(&g["b"])
+        .iter()
+        .flatten()
+        .fold(1.0f64, |m, c| m.max(c.abs()));
     for k in 0..3 {
         // T carries the lever arm from B's origin, so its rounding scales with the coordinates.
-        close(&format!("{name} T[{k}]"), f.transform.translation[k], tt[k], t_len * magnitude.max(1.0) / 1e3);
+        close(
+            &format!("{name} T[{k}]"),
+            f.transform.translation[k],
+            tt[k],
+            t_len * magnitude.max(1.0) / 1e3,
+        );
     }
-    for (i, (got, want)) in f.residuals.iter().zip(common::points(&x["residuals"])).enumerate() {
+    for (i, (got, want)) in f
+        .residuals
+        .iter()
+        .zip(common::points(&x["residuals"]))
+        .enumerate()
+    {
         for k in 0..3 {
-            close(&format!("{name} residual {} [{k}]", i + 1), got[k], want[k], t_len);
+            close(
+                &format!("{name} residual {} [{k}]", i + 1),
+                got[k],
+                want[k],
+                t_len,
+            );
         }
     }
     check_statistics(&format!("{name} used"), &f.used, &x["used"], t_len);
     check_statistics(&format!("{name} all"), &f.all, &x["all"], t_len);
     assert_eq!(f.redundancy as u64, x["redundancy"].as_u64().unwrap());
-    close(&format!("{name} σ0"), f.sigma0, x["sigma0"].as_f64().unwrap(), t_len);
+    close(
+        &format!("{name} σ0"),
+        f.sigma0,
+        x["sigma0"].as_f64().unwrap(),
+        t_len,
+    );
     let loo = f.leave_one_out.as_ref().unwrap();
     for (i, want) in x["leave_one_out"].as_array().unwrap().iter().enumerate() {
         let got = loo[i].unwrap_or_else(|| panic!("{name}: no leave-one-out for point {}", i + 1));
-        close(&format!("{name} leave-one-out {}", i + 1), got, want.as_f64().unwrap(), t_len * 10.0);
+        close(
+            &format!("{name} leave-one-out {}", i + 1),
+            got,
+            want.as_f64().unwrap(),
+            t_len * 10.0,
+        );
     }
     let rel = tol["sigma_relative"].as_f64().unwrap();
     let abs = tol["sigma_absolute"].as_f64().unwrap();
     let sigma = |what: &str, got: f64, want: f64| close(what, got, want, rel * want + abs);
     let u = &f.uncertainty;
-    let (st, sc) = (common::vec3(&x["sigma"]["translation"]), common::vec3(&x["sigma"]["cardan_arcsec"]));
+    let (st, sc) = (
+        common::vec3(&x["sigma"]["translation"]),
+        common::vec3(&x["sigma"]["cardan_arcsec"]),
+    );
     let cardan = u.cardan_arcsec.unwrap();
     for k in 0..3 {
         sigma(&format!("{name} σT[{k}]"), u.translation[k], st[k]);
@@ -98,7 +151,12 @@ fn check_case(g: &Value) -> Fit {
     }
     let mut tags: Vec<&str> = f.warnings.iter().map(tag).collect();
     tags.sort();
-    let mut want: Vec<&str> = g["expected_warnings"].as_array().unwrap().iter().map(|w| w.as_str().unwrap()).collect();
+    let mut want: Vec<&str> = g["expected_warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w.as_str().unwrap())
+        .collect();
     want.sort();
     assert_eq!(tags, want, "{name} warnings: {:?}", f.warnings);
     f
@@ -110,7 +168,8 @@ fn every_golden_case_matches_the_independent_solver() {
         .unwrap()
         .filter_map(|e| {
             let p = e.unwrap().path();
-            (p.extension()? == "json").then(|| p.file_stem().unwrap().to_string_lossy().into_owned())
+            (p.extension()? == "json")
+                .then(|| p.file_stem().unwrap().to_string_lossy().into_owned())
         })
         .filter(|n| n != "wang2014")
         .collect();
@@ -127,9 +186,16 @@ fn exact_cases_recover_the_truth() {
         let g = common::load(name);
         let f = check_case(&g);
         let truth = &g["truth"];
-        assert!((f.transform.rotation - common::matrix(&truth["rotation"])).amax() < 1e-12, "{name}");
+        assert!(
+            (f.transform.rotation - common::matrix(&truth["rotation"])).amax() < 1e-12,
+            "{name}"
+        );
         let s = truth["scale"].as_f64().unwrap();
         assert!((f.transform.scale - s).abs() <= 1e-13 * s, "{name}");
-        assert!(f.used.max_distance < 1e-9, "{name}: {}", f.used.max_distance);
+        assert!(
+            f.used.max_distance < 1e-9,
+            "{name}: {}",
+            f.used.max_distance
+        );
     }
 }

@@ -22,14 +22,31 @@ fn seven_parameter_fit_reproduces_the_printed_r_s_and_t() {
             let d = (t.rotation[(i, j)] - r[(i, j)]).abs();
             // 8 printed decimals: within half a unit of the last one, except the two misprints
             // (the printed third row is not unit length), which are within 5 units.
-            let tol = if misprints.contains(&(i, j)) { 5e-8 } else { 0.5e-8 + 1e-15 };
-            assert!(d <= tol, "R[{i}][{j}] = {} against printed {}", t.rotation[(i, j)], r[(i, j)]);
+            let tol = if misprints.contains(&(i, j)) {
+                5e-8
+            } else {
+                0.5e-8 + 1e-15
+            };
+            assert!(
+                d <= tol,
+                "R[{i}][{j}] = {} against printed {}",
+                t.rotation[(i, j)],
+                r[(i, j)]
+            );
         }
     }
-    assert!((t.scale - paper["scale"].as_f64().unwrap()).abs() <= 1e-12, "S = {}", t.scale);
+    assert!(
+        (t.scale - paper["scale"].as_f64().unwrap()).abs() <= 1e-12,
+        "S = {}",
+        t.scale
+    );
     let tp = common::vec3(&paper["translation"]);
     for k in 0..3 {
-        assert!((t.translation[k] - tp[k]).abs() <= 0.5e-5 + 1e-12, "T[{k}] = {}", t.translation[k]);
+        assert!(
+            (t.translation[k] - tp[k]).abs() <= 0.5e-5 + 1e-12,
+            "T[{k}] = {}",
+            t.translation[k]
+        );
     }
 }
 
@@ -39,7 +56,11 @@ fn misprinted_entries_of_r_are_where_the_printed_matrix_is_not_orthonormal() {
     let r = common::matrix(&g["paper"]["rotation"]);
     let row_norm = |i: usize| r.row(i).norm();
     assert!((row_norm(0) - 1.0).abs() < 1e-8 && (row_norm(1) - 1.0).abs() < 1e-8);
-    assert!((row_norm(2) - 1.0).abs() > 4e-8, "third row norm {}", row_norm(2));
+    assert!(
+        (row_norm(2) - 1.0).abs() > 4e-8,
+        "third row norm {}",
+        row_norm(2)
+    );
 }
 
 #[test]
@@ -51,12 +72,25 @@ fn table_5_and_the_summary_figures() {
     for (i, (got, want)) in f.transformed.iter().zip(&table5).enumerate() {
         for k in 0..3 {
             // 4 printed decimals of a millimetre: within 0.05 µm.
-            assert!(um((got[k] - want[k]).abs()) <= 0.05 + 1e-9, "point {} axis {k}: {}", i + 1, got[k]);
+            assert!(
+                um((got[k] - want[k]).abs()) <= 0.05 + 1e-9,
+                "point {} axis {k}: {}",
+                i + 1,
+                got[k]
+            );
         }
     }
-    assert!((um(f.used.mean_error) - 17.1).abs() <= 0.05, "M = {} µm", um(f.used.mean_error));
+    assert!(
+        (um(f.used.mean_error) - 17.1).abs() <= 0.05,
+        "M = {} µm",
+        um(f.used.mean_error)
+    );
     for (k, want) in [24.5, 42.5, 32.8].into_iter().enumerate() {
-        assert!((um(f.used.max_abs[k]) - want).abs() <= 0.05, "max axis {k}: {}", um(f.used.max_abs[k]));
+        assert!(
+            (um(f.used.max_abs[k]) - want).abs() <= 0.05,
+            "max axis {k}: {}",
+            um(f.used.max_abs[k])
+        );
     }
     assert_eq!((f.used.count, f.redundancy), (9, 20));
     assert!(f.warnings.is_empty(), "{:?}", f.warnings);
@@ -68,7 +102,11 @@ fn rigid_fit_gives_the_centre_method_mean_error() {
     let (a, b) = (common::points(&g["a"]), common::points(&g["b"]));
     let f = fit(&a, &b, &FitOptions::model(Model::Rigid)).unwrap();
     assert_eq!(f.transform.scale, 1.0);
-    assert!((um(f.used.mean_error) - 28.7).abs() <= 0.05, "M = {} µm", um(f.used.mean_error));
+    assert!(
+        (um(f.used.mean_error) - 28.7).abs() <= 0.05,
+        "M = {} µm",
+        um(f.used.mean_error)
+    );
     assert!((um(f.used.mean_error) - 28.661).abs() <= 0.0005);
 }
 
@@ -78,9 +116,17 @@ fn table_3_scored_as_an_external_result() {
     let a = common::points(&g["a"]);
     let vendor = common::points(&g["paper"]["table3_vendor"]);
     let (_, s) = score(&vendor, &a).unwrap();
-    assert!((um(s.mean_error) - 25.0).abs() <= 0.05, "M = {} µm", um(s.mean_error));
+    assert!(
+        (um(s.mean_error) - 25.0).abs() <= 0.05,
+        "M = {} µm",
+        um(s.mean_error)
+    );
     for (k, want) in [52.6, 71.9, 29.9].into_iter().enumerate() {
-        assert!((um(s.max_abs[k]) - want).abs() <= 0.05, "axis {k}: {}", um(s.max_abs[k]));
+        assert!(
+            (um(s.max_abs[k]) - want).abs() <= 0.05,
+            "axis {k}: {}",
+            um(s.max_abs[k])
+        );
     }
 }
 

@@ -21,7 +21,12 @@ pub fn points(v: &Value) -> Vec<[f64; 3]> {
         .unwrap()
         .iter()
         .map(|p| {
-            let c: Vec<f64> = p.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+            let c: Vec<f64> = p
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect();
             [c[0], c[1], c[2]]
         })
         .collect()
@@ -43,7 +48,10 @@ pub fn matrix(v: &Value) -> Matrix3<f64> {
 pub fn horn(a: &[[f64; 3]], b: &[[f64; 3]], w: &[f64]) -> (f64, Matrix3<f64>, Vector3<f64>) {
     let sw: f64 = w.iter().sum();
     let centroid = |p: &[[f64; 3]]| {
-        p.iter().zip(w).fold(Vector3::zeros(), |s, (x, &wi)| s + Vector3::from(*x) * wi) / sw
+        p.iter()
+            .zip(w)
+            .fold(Vector3::zeros(), |s, (x, &wi)| s + Vector3::from(*x) * wi)
+            / sw
     };
     let (ca, cb) = (centroid(a), centroid(b));
     let mut s = Matrix3::zeros(); // Σ w b′ a′ᵀ
