@@ -54,6 +54,8 @@
 //! Nothing here panics on bad input: every failure is an [`Error`] whose text names the point.
 
 #![forbid(unsafe_code)]
+// Index loops over x, y, z read like the formulas they implement.
+#![allow(clippy::needless_range_loop)]
 #![warn(missing_docs)]
 
 mod diagnostics;

@@ -1,5 +1,6 @@
 //! Replays tests/golden/*.json, whose expected figures come from an independent pure-Python
 //! solver (tests/golden/generate.py). The TypeScript side replays the same files.
+#![allow(clippy::needless_range_loop)]
 
 mod common;
 

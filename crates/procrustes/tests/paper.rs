@@ -1,4 +1,5 @@
 //! The paper's published figures (Wang et al. 2014, Tables 1–5), reproduced.
+#![allow(clippy::needless_range_loop)]
 
 mod common;
 

@@ -1,6 +1,7 @@
 //! Large offsets and large n: centring in double precision must lose nothing. The naive one-pass
 //! accumulation this guards against gets the rotation 14° wrong at 10⁷ points with a 10⁶ offset,
 //! and plain two-pass means leave the RMS 0.8 % high.
+#![allow(clippy::needless_range_loop)]
 
 use procrustes::rotation::CardanAngles;
 use procrustes::{fit, FitOptions, Similarity, Warning};

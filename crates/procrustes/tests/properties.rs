@@ -2,10 +2,11 @@
 //! translations and offsets up to 10⁷, 3 to 1000 points, with and without noise. Tolerances scale
 //! with κ, the coordinates' magnitude over the points' spread, which sets how many digits the
 //! input itself holds.
+#![allow(clippy::needless_range_loop)]
 
 mod common;
 
-use procrustes::nalgebra::{Matrix3, Rotation3, Unit, Vector3};
+use procrustes::nalgebra::{Matrix3, Rotation3, SymmetricEigen, Unit, Vector3};
 use procrustes::{fit, FitOptions, Model, Similarity, Warning};
 use proptest::prelude::*;
 
@@ -14,7 +15,8 @@ struct Case {
     truth: Similarity,
     a: Vec<[f64; 3]>,
     b: Vec<[f64; 3]>,
-    /// Magnitude over spread of the worse-conditioned frame.
+    /// Magnitude over spread of the worse-conditioned frame, times the conditioning of the
+    /// point geometry (spread along its main axis over the spread off it).
     kappa: f64,
 }
 
@@ -31,6 +33,25 @@ fn rotation() -> impl Strategy<Value = Matrix3<f64>> {
         *Rotation3::from_axis_angle(&Unit::new_normalize(Vector3::from(v)), deg.to_radians())
             .matrix()
     })
+}
+
+fn conditioning(p: &[[f64; 3]]) -> f64 {
+    let n = p.len() as f64;
+    let mean = p
+        .iter()
+        .fold(Vector3::zeros(), |s, x| s + Vector3::from(*x))
+        / n;
+    let cov = p.iter().fold(Matrix3::zeros(), |s, x| {
+        let d = Vector3::from(*x) - mean;
+        s + d * d.transpose()
+    });
+    let mut l: Vec<f64> = SymmetricEigen::new(cov)
+        .eigenvalues
+        .iter()
+        .map(|v| v.max(0.0))
+        .collect();
+    l.sort_by(|x, y| y.total_cmp(x));
+    (l[0] / l[1]).sqrt().max(1.0)
 }
 
 fn magnitude(p: &[[f64; 3]]) -> f64 {
@@ -71,9 +92,10 @@ fn case(noisy: bool) -> impl Strategy<Value = Case> {
                     [0, 1, 2].map(|k| q[k] + noise * s * spread * j[k])
                 })
                 .collect::<Vec<_>>();
-            let kappa = (magnitude(&a) / (s * spread))
+            let digits = (magnitude(&a) / (s * spread))
                 .max(magnitude(&b) / spread)
                 .max(1.0);
+            let kappa = digits * conditioning(&b);
             Case { truth, a, b, kappa }
         })
 }

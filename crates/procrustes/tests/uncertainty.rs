@@ -1,4 +1,5 @@
 //! The closed-form parameter covariance against a numerical Jacobian and a Monte-Carlo run.
+#![allow(clippy::needless_range_loop)]
 
 mod common;
 
@@ -160,7 +161,7 @@ fn closed_form_matches_a_monte_carlo_run() {
     };
     let trials = 4000;
     let mut params: Vec<Vec<f64>> = Vec::with_capacity(trials);
-    let mut predicted = vec![0.0; 7];
+    let mut predicted = [0.0; 7];
     let mut sigma0_sq = 0.0;
     for _ in 0..trials {
         let a: Vec<[f64; 3]> = exact
