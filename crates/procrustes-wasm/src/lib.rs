@@ -1,1 +1,79 @@
+//! wasm-bindgen adapter over [`procrustes`]: flat `Float64Array`s of x, y, z triples in, result
+//! objects with typed-array getters out. It converts types and errors and does nothing else.
+//!
+//! Errors are `JsError`s whose message is `code<TAB>details-json<TAB>English text`, so that the
+//! TypeScript facade can rebuild a typed error and the interface can translate it.
 
+use wasm_bindgen::prelude::*;
+
+mod convert;
+mod results;
+
+pub use results::{FitResult, ScaleBarResult, Score, Stats, Transform};
+
+use convert::{error, model, triples};
+
+/// Fits `B → A` to the common points: `a` and `b` hold x, y, z of each point in turn.
+///
+/// `model` is `"similarity"`, `"rigid"` or `"fixed_scale"` (then `fixed_scale` is the factor).
+/// `weights` is one weight ≥ 0 per point, or undefined. Diagnostics (leave-one-out residuals,
+/// duplicate check) run up to `diagnostics_limit` points.
+///
+/// # Errors
+/// Any [`procrustes::Error`], and arrays whose length is not a multiple of 3.
+#[wasm_bindgen]
+pub fn fit(
+    a: &[f64],
+    b: &[f64],
+    weights: Option<Vec<f64>>,
+    model_kind: &str,
+    fixed_scale: f64,
+    diagnostics_limit: u32,
+) -> Result<FitResult, JsError> {
+    let model = model(model_kind, fixed_scale)?;
+    let options = procrustes::FitOptions {
+        model,
+        weights: weights.as_deref(),
+        diagnostics_limit: diagnostics_limit as usize,
+    };
+    procrustes::fit(triples(a, "A")?, triples(b, "B")?, &options)
+        .map(FitResult::from)
+        .map_err(|e| error(&e))
+}
+
+/// Scores points already carried into A (by any method) against A: residuals `B′ − A`.
+///
+/// # Errors
+/// Lists of different lengths, no points, or non-finite coordinates.
+#[wasm_bindgen]
+pub fn score(transformed: &[f64], reference: &[f64]) -> Result<Score, JsError> {
+    procrustes::score(triples(transformed, "B")?, triples(reference, "A")?)
+        .map(Score::from)
+        .map_err(|e| error(&e))
+}
+
+/// The scale-bar check: `ends` holds 6 numbers per bar (both ends, measured in B).
+///
+/// # Errors
+/// No bars, a bad nominal length, or a non-finite end.
+#[wasm_bindgen(js_name = checkScaleBars)]
+pub fn check_scale_bars(
+    transform: &Transform,
+    ends: &[f64],
+    nominal: f64,
+) -> Result<ScaleBarResult, JsError> {
+    let (bars, rest) = ends.as_chunks::<6>();
+    if !rest.is_empty() {
+        return Err(convert::shape_error("bars", 6));
+    }
+    let bars: Vec<procrustes::ScaleBar> = bars
+        .iter()
+        .map(|c| procrustes::ScaleBar {
+            end_1: [c[0], c[1], c[2]],
+            end_2: [c[3], c[4], c[5]],
+        })
+        .collect();
+    procrustes::check_scale_bars(transform.inner(), &bars, nominal)
+        .map(ScaleBarResult::from)
+        .map_err(|e| error(&e))
+}

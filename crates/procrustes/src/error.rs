@@ -121,6 +121,8 @@ pub enum Error {
     NoBars,
     /// No point was given to score.
     NoPoints,
+    /// The coordinates are finite but so large that their squares overflow.
+    Overflow,
 }
 
 impl fmt::Display for Frame {
@@ -208,6 +210,9 @@ impl fmt::Display for Error {
             ),
             Error::NoBars => f.write_str("no scale bar was given"),
             Error::NoPoints => f.write_str("no point was given"),
+            Error::Overflow => f.write_str(
+                "the coordinates are too large to square without overflow; rescale them",
+            ),
         }
     }
 }

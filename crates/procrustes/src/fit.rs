@@ -141,9 +141,10 @@ pub fn fit(a: &[[f64; 3]], b: &[[f64; 3]], options: &FitOptions<'_>) -> Result<F
     }
     let all = all_stats.finish();
     if !(all.mean_error.is_finite()) {
-        // Only a point left out of the fit can get here with a bad coordinate.
+        // A point left out of the fit with a bad coordinate, or finite input that overflowed.
         check_finite(a, Frame::A)?;
         check_finite(b, Frame::B)?;
+        return Err(Error::Overflow);
     }
     let redundancy = 3 * m.used - model.parameter_count();
     let sigma0 = (weighted_sq / redundancy as f64).sqrt();

@@ -139,6 +139,7 @@ pub(crate) fn accumulate(
     if !(saa.trace() + sbb.trace() + oa.amax() + ob.amax()).is_finite() {
         check_finite(a, Frame::A)?;
         check_finite(b, Frame::B)?;
+        return Err(Error::Overflow);
     }
     if used < 3 {
         return Err(Error::TooFewUsedPoints { used });

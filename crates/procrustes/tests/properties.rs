@@ -221,3 +221,48 @@ proptest! {
         prop_assert!(f0.used.count == n && fw.used.count == n && fd.used.count == n + 1);
     }
 }
+
+/// Coordinates and weights a careless paste or a hostile script might send.
+fn garbage() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        Just(0.0),
+        Just(-0.0),
+        Just(f64::NAN),
+        Just(f64::INFINITY),
+        Just(f64::NEG_INFINITY),
+        Just(f64::MAX),
+        Just(-f64::MAX),
+        Just(1e-310),
+        Just(1e300),
+        Just(1.0),
+        -1e4f64..1e4,
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+
+    #[test]
+    fn no_input_panics(
+        (a, b, w) in (0usize..8).prop_flat_map(|n| {
+            let pts = |n| prop::collection::vec(prop::array::uniform3(garbage()), n);
+            let m = prop_oneof![4 => Just(n), 1 => 0usize..8];
+            (pts(n), m.prop_flat_map(pts), prop::option::of(prop::collection::vec(garbage(), n)))
+        }),
+        model in prop_oneof![Just(Model::Similarity), Just(Model::Rigid), garbage().prop_map(Model::FixedScale)],
+        nominal in garbage(),
+    ) {
+        let options = FitOptions { model, weights: w.as_deref(), ..FitOptions::default() };
+        if let Ok(f) = fit(&a, &b, &options) {
+            // A fit that succeeds must be a usable one.
+            prop_assert!((f.transform.rotation.determinant() - 1.0).abs() < 1e-9);
+            prop_assert!(f.transform.scale.is_finite() && f.transform.scale > 0.0);
+            prop_assert!(f.all.mean_error.is_finite() && f.sigma0.is_finite());
+        }
+        let _ = procrustes::score(&a, &b);
+        let t = Similarity::new(nominal, Matrix3::identity(), [nominal; 3]);
+        let _ = t.apply_all(&b);
+        let bars: Vec<procrustes::ScaleBar> = a.iter().zip(&b).map(|(p, q)| procrustes::ScaleBar { end_1: *p, end_2: *q }).collect();
+        let _ = procrustes::check_scale_bars(&t, &bars, nominal);
+    }
+}

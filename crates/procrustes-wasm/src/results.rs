@@ -1,0 +1,309 @@
+//! Result objects handed to JavaScript. Vectors come out as `Float64Array`s: x, y, z triples for
+//! points, rows for matrices.
+
+use procrustes::{Fit, Similarity, Statistics};
+use wasm_bindgen::prelude::*;
+
+use crate::convert::{error, triples, warning_json};
+
+fn flat(points: &[[f64; 3]]) -> Vec<f64> {
+    points.as_flattened().to_vec()
+}
+
+/// A transform `a = S·R·b + T`.
+#[wasm_bindgen]
+#[derive(Clone)]
+pub struct Transform(Similarity);
+
+impl Transform {
+    pub(crate) fn inner(&self) -> &Similarity {
+        &self.0
+    }
+}
+
+#[wasm_bindgen]
+impl Transform {
+    /// A transform from S, R (9 numbers, row by row) and T (3 numbers).
+    ///
+    /// # Errors
+    /// Arrays of the wrong length or non-finite values.
+    #[wasm_bindgen(constructor)]
+    pub fn new(scale: f64, rotation: &[f64], translation: &[f64]) -> Result<Transform, JsError> {
+        let ok = rotation.len() == 9
+            && translation.len() == 3
+            && scale.is_finite()
+            && rotation.iter().chain(translation).all(|x| x.is_finite());
+        if !ok {
+            return Err(JsError::new(
+                "transform\t{}\ta transform needs a finite scale, 9 rotation and 3 translation numbers",
+            ));
+        }
+        let r = procrustes::nalgebra::Matrix3::from_row_slice(rotation);
+        Ok(Transform(Similarity::new(
+            scale,
+            r,
+            [translation[0], translation[1], translation[2]],
+        )))
+    }
+
+    /// S.
+    #[wasm_bindgen(getter)]
+    pub fn scale(&self) -> f64 {
+        self.0.scale
+    }
+    /// (S − 1)·10⁶.
+    #[wasm_bindgen(getter, js_name = scalePpm)]
+    pub fn scale_ppm(&self) -> f64 {
+        self.0.scale_ppm()
+    }
+    /// R, row by row.
+    #[wasm_bindgen(getter)]
+    pub fn rotation(&self) -> Vec<f64> {
+        self.0.rotation.transpose().as_slice().to_vec()
+    }
+    /// T.
+    #[wasm_bindgen(getter)]
+    pub fn translation(&self) -> Vec<f64> {
+        self.0.translation.as_slice().to_vec()
+    }
+    /// Cardan angles εX, εY, εZ in degrees, `R = Rx·Ry·Rz`.
+    #[wasm_bindgen(getter, js_name = cardanDegrees)]
+    pub fn cardan_degrees(&self) -> Vec<f64> {
+        let e = self.0.cardan_angles();
+        vec![e.x, e.y, e.z]
+    }
+    /// Unit quaternion w, x, y, z with w ≥ 0.
+    #[wasm_bindgen(getter)]
+    pub fn quaternion(&self) -> Vec<f64> {
+        let q = self.0.quaternion();
+        vec![q.w, q.x, q.y, q.z]
+    }
+    /// Unit axis x, y, z and the angle in degrees.
+    #[wasm_bindgen(getter, js_name = axisAngle)]
+    pub fn axis_angle(&self) -> Vec<f64> {
+        let a = self.0.axis_angle();
+        vec![a.axis[0], a.axis[1], a.axis[2], a.angle]
+    }
+    /// The 4×4 homogeneous matrix, row by row.
+    #[wasm_bindgen(getter)]
+    pub fn homogeneous(&self) -> Vec<f64> {
+        self.0.homogeneous().transpose().as_slice().to_vec()
+    }
+    /// The inverse transform, `A → B`.
+    pub fn inverse(&self) -> Transform {
+        Transform(self.0.inverse())
+    }
+    /// Carries points (x, y, z triples) through the transform.
+    ///
+    /// # Errors
+    /// A length that is not a multiple of 3, or a non-finite coordinate.
+    pub fn apply(&self, points: &[f64]) -> Result<Vec<f64>, JsError> {
+        let moved = self
+            .0
+            .apply_all(triples(points, "points")?)
+            .map_err(|e| error(&e))?;
+        Ok(flat(&moved))
+    }
+}
+
+/// Residual statistics.
+#[wasm_bindgen]
+#[derive(Clone, Copy)]
+pub struct Stats(Statistics);
+
+#[wasm_bindgen]
+impl Stats {
+    /// Points counted.
+    #[wasm_bindgen(getter)]
+    pub fn count(&self) -> u32 {
+        self.0.count as u32
+    }
+    /// `M = √(Σ|e|²/3n)`.
+    #[wasm_bindgen(getter, js_name = meanError)]
+    pub fn mean_error(&self) -> f64 {
+        self.0.mean_error
+    }
+    /// RMS per axis.
+    #[wasm_bindgen(getter)]
+    pub fn rms(&self) -> Vec<f64> {
+        self.0.rms.to_vec()
+    }
+    /// Max |error| per axis.
+    #[wasm_bindgen(getter, js_name = maxAbs)]
+    pub fn max_abs(&self) -> Vec<f64> {
+        self.0.max_abs.to_vec()
+    }
+    /// Max |d|.
+    #[wasm_bindgen(getter, js_name = maxDistance)]
+    pub fn max_distance(&self) -> f64 {
+        self.0.max_distance
+    }
+    /// 0-based index of the point with the largest |d|, or −1.
+    #[wasm_bindgen(getter, js_name = worstPoint)]
+    pub fn worst_point(&self) -> i32 {
+        self.0.worst_point.map_or(-1, |i| i as i32)
+    }
+}
+
+/// The result of a fit, `B → A`.
+#[wasm_bindgen]
+pub struct FitResult(Fit);
+
+impl From<Fit> for FitResult {
+    fn from(f: Fit) -> Self {
+        FitResult(f)
+    }
+}
+
+#[wasm_bindgen]
+impl FitResult {
+    /// The fitted transform.
+    #[wasm_bindgen(getter)]
+    pub fn transform(&self) -> Transform {
+        Transform(self.0.transform)
+    }
+    /// Every point of B carried into A.
+    #[wasm_bindgen(getter)]
+    pub fn transformed(&self) -> Vec<f64> {
+        flat(&self.0.transformed)
+    }
+    /// Residuals `B′ − A` of every point.
+    #[wasm_bindgen(getter)]
+    pub fn residuals(&self) -> Vec<f64> {
+        flat(&self.0.residuals)
+    }
+    /// |d| of every point.
+    #[wasm_bindgen(getter)]
+    pub fn distances(&self) -> Vec<f64> {
+        self.0.residuals.iter().map(procrustes::distance).collect()
+    }
+    /// 1 where the point was in the fit.
+    #[wasm_bindgen(getter, js_name = inFit)]
+    pub fn in_fit(&self) -> Vec<u8> {
+        self.0.in_fit.iter().map(|&b| b as u8).collect()
+    }
+    /// Leave-one-out |d| of every point (NaN where undefined), or undefined when skipped.
+    #[wasm_bindgen(getter, js_name = leaveOneOut)]
+    pub fn leave_one_out(&self) -> Option<Vec<f64>> {
+        self.0
+            .leave_one_out
+            .as_ref()
+            .map(|l| l.iter().map(|d| d.unwrap_or(f64::NAN)).collect())
+    }
+    /// Statistics over the points in the fit.
+    #[wasm_bindgen(getter)]
+    pub fn used(&self) -> Stats {
+        Stats(self.0.used)
+    }
+    /// Statistics over all points.
+    #[wasm_bindgen(getter)]
+    pub fn all(&self) -> Stats {
+        Stats(self.0.all)
+    }
+    /// Redundancy `3n − p`.
+    #[wasm_bindgen(getter)]
+    pub fn redundancy(&self) -> u32 {
+        self.0.redundancy as u32
+    }
+    /// σ0.
+    #[wasm_bindgen(getter)]
+    pub fn sigma0(&self) -> f64 {
+        self.0.sigma0
+    }
+    /// Number of parameters, 7 or 6.
+    #[wasm_bindgen(getter, js_name = parameterCount)]
+    pub fn parameter_count(&self) -> u32 {
+        self.0.model.parameter_count() as u32
+    }
+    /// σ of Tx, Ty, Tz.
+    #[wasm_bindgen(getter, js_name = sigmaTranslation)]
+    pub fn sigma_translation(&self) -> Vec<f64> {
+        self.0.uncertainty.translation.to_vec()
+    }
+    /// σ of the Cardan angles in arcseconds, NaN at gimbal lock.
+    #[wasm_bindgen(getter, js_name = sigmaCardanArcsec)]
+    pub fn sigma_cardan_arcsec(&self) -> Vec<f64> {
+        self.0
+            .uncertainty
+            .cardan_arcsec
+            .unwrap_or([f64::NAN; 3])
+            .to_vec()
+    }
+    /// σ of small rotations about A's axes, arcseconds.
+    #[wasm_bindgen(getter, js_name = sigmaRotationArcsec)]
+    pub fn sigma_rotation_arcsec(&self) -> Vec<f64> {
+        self.0.uncertainty.rotation_arcsec.to_vec()
+    }
+    /// σ of the scale in ppm, NaN when the scale is not fitted.
+    #[wasm_bindgen(getter, js_name = sigmaScalePpm)]
+    pub fn sigma_scale_ppm(&self) -> f64 {
+        self.0.uncertainty.scale_ppm.unwrap_or(f64::NAN)
+    }
+    /// The parameter covariance, row by row, in the order Tx, Ty, Tz, ωx, ωy, ωz[, S].
+    #[wasm_bindgen(getter)]
+    pub fn covariance(&self) -> Vec<f64> {
+        self.0
+            .uncertainty
+            .covariance
+            .transpose()
+            .as_slice()
+            .to_vec()
+    }
+    /// The warnings, as a JSON array of objects with `code`, `message` and their figures.
+    #[wasm_bindgen(getter, js_name = warningsJson)]
+    pub fn warnings_json(&self) -> String {
+        let items: Vec<String> = self.0.warnings.iter().map(warning_json).collect();
+        format!("[{}]", items.join(","))
+    }
+}
+
+/// Residuals and statistics of an external result.
+#[wasm_bindgen]
+pub struct Score {
+    residuals: Vec<[f64; 3]>,
+    stats: Statistics,
+}
+
+impl From<(Vec<[f64; 3]>, Statistics)> for Score {
+    fn from((residuals, stats): (Vec<[f64; 3]>, Statistics)) -> Self {
+        Score { residuals, stats }
+    }
+}
+
+#[wasm_bindgen]
+impl Score {
+    /// Residuals `B′ − A`.
+    #[wasm_bindgen(getter)]
+    pub fn residuals(&self) -> Vec<f64> {
+        flat(&self.residuals)
+    }
+    /// Statistics over every point.
+    #[wasm_bindgen(getter)]
+    pub fn stats(&self) -> Stats {
+        Stats(self.stats)
+    }
+}
+
+/// The scale-bar check.
+#[wasm_bindgen]
+pub struct ScaleBarResult(procrustes::ScaleBarCheck);
+
+impl From<procrustes::ScaleBarCheck> for ScaleBarResult {
+    fn from(c: procrustes::ScaleBarCheck) -> Self {
+        ScaleBarResult(c)
+    }
+}
+
+#[wasm_bindgen]
+impl ScaleBarResult {
+    /// Lengths from B's raw coordinates.
+    #[wasm_bindgen(getter, js_name = rawLengths)]
+    pub fn raw_lengths(&self) -> Vec<f64> {
+        self.0.raw.lengths.clone()
+    }
+    /// Lengths after the transform.
+    #[wasm_bindgen(getter, js_name = lengths)]
+    pub fn lengths(&self) -> Vec<f64> {
+        self.0.transformed.lengths.clone()
+    }
+}

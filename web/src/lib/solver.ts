@@ -1,0 +1,159 @@
+// The solver facade: plain objects in and out, wasm objects freed at once.
+import * as wasm from '../../pkg/procrustes_wasm.js';
+import { wasmCall } from './errors';
+import type {
+  FitOptions,
+  FitReport,
+  Model,
+  ScoreReport,
+  Statistics,
+  TransformParams,
+  TransformReport,
+  Warning,
+} from './types';
+import { ensureWasm } from './wasm';
+
+export const DEFAULT_DIAGNOSTICS_LIMIT = 10_000;
+
+const triple = (a: ArrayLike<number>): [number, number, number] => [a[0], a[1], a[2]];
+
+function stats(s: wasm.Stats): Statistics {
+  const out: Statistics = {
+    count: s.count,
+    meanError: s.meanError,
+    rms: triple(s.rms),
+    maxAbs: triple(s.maxAbs),
+    maxDistance: s.maxDistance,
+    worstPoint: s.worstPoint,
+  };
+  s.free();
+  return out;
+}
+
+function report(t: wasm.Transform): TransformReport {
+  const aa = t.axisAngle;
+  const q = t.quaternion;
+  return {
+    scale: t.scale,
+    scalePpm: t.scalePpm,
+    rotation: Array.from(t.rotation),
+    translation: triple(t.translation),
+    cardanDegrees: triple(t.cardanDegrees),
+    quaternion: [q[0], q[1], q[2], q[3]],
+    axisAngle: { axis: triple(aa), angle: aa[3] },
+    homogeneous: Array.from(t.homogeneous),
+  };
+}
+
+function withTransform<T>(p: TransformParams, f: (t: wasm.Transform) => T): T {
+  ensureWasm();
+  const t = wasmCall(() => new wasm.Transform(p.scale, Float64Array.from(p.rotation), Float64Array.from(p.translation)));
+  try {
+    return wasmCall(() => f(t));
+  } finally {
+    t.free();
+  }
+}
+
+function modelArgs(model: Model): [string, number] {
+  return model.kind === 'fixed_scale' ? ['fixed_scale', model.scale] : [model.kind, 1];
+}
+
+/**
+ * Fits B → A to common points: `a` and `b` hold x, y, z of each point in turn, row i of each
+ * being the same physical point.
+ * @throws ProcrustesError naming the problem and, where there is one, the point (0-based index).
+ */
+export function fit(a: Float64Array, b: Float64Array, options: FitOptions = {}): FitReport {
+  ensureWasm();
+  const model = options.model ?? { kind: 'similarity' };
+  const [kind, scale] = modelArgs(model);
+  const weights = options.weights ? Float64Array.from(options.weights) : undefined;
+  const limit = options.diagnosticsLimit ?? DEFAULT_DIAGNOSTICS_LIMIT;
+  const r = wasmCall(() => wasm.fit(a, b, weights, kind, scale, limit));
+  try {
+    const t = r.transform;
+    const inv = t.inverse();
+    const loo = r.leaveOneOut;
+    const out: FitReport = {
+      model,
+      transform: report(t),
+      inverse: report(inv),
+      transformed: r.transformed,
+      residuals: r.residuals,
+      distances: r.distances,
+      inFit: Array.from(r.inFit, (x) => x === 1),
+      leaveOneOut: loo ?? null,
+      used: stats(r.used),
+      all: stats(r.all),
+      redundancy: r.redundancy,
+      parameterCount: r.parameterCount,
+      sigma0: r.sigma0,
+      sigma: {
+        translation: triple(r.sigmaTranslation),
+        cardanArcsec: triple(r.sigmaCardanArcsec),
+        rotationArcsec: triple(r.sigmaRotationArcsec),
+        scalePpm: r.sigmaScalePpm,
+      },
+      covariance: Array.from(r.covariance),
+      warnings: JSON.parse(r.warningsJson) as Warning[],
+    };
+    t.free();
+    inv.free();
+    return out;
+  } finally {
+    r.free();
+  }
+}
+
+/** Scores points already carried into A by any method against A's coordinates. */
+export function score(transformed: Float64Array, reference: Float64Array): ScoreReport {
+  ensureWasm();
+  const s = wasmCall(() => wasm.score(transformed, reference));
+  try {
+    return { residuals: s.residuals, stats: stats(s.stats) };
+  } finally {
+    s.free();
+  }
+}
+
+/** Carries points (x, y, z triples) through a transform. */
+export function applyTransform(t: TransformParams, points: Float64Array): Float64Array {
+  return withTransform(t, (w) => w.apply(points));
+}
+
+/** The inverse transform, A → B, with all its forms. */
+export function invert(t: TransformParams): TransformReport {
+  return withTransform(t, (w) => {
+    const inv = w.inverse();
+    try {
+      return report(inv);
+    } finally {
+      inv.free();
+    }
+  });
+}
+
+/** All forms (Cardan angles, quaternion, 4×4) of a transform given by S, R and T. */
+export function describeTransform(t: TransformParams): TransformReport {
+  return withTransform(t, report);
+}
+
+export interface BarLengths {
+  /** Lengths from B's raw coordinates. */
+  raw: Float64Array;
+  /** Lengths after the transform. */
+  transformed: Float64Array;
+}
+
+/** Bar lengths before and after a transform; `ends` holds 6 numbers per bar, measured in B. */
+export function barLengths(t: TransformParams, ends: Float64Array, nominal: number): BarLengths {
+  return withTransform(t, (w) => {
+    const r = wasm.checkScaleBars(w, ends, nominal);
+    try {
+      return { raw: r.rawLengths, transformed: r.lengths };
+    } finally {
+      r.free();
+    }
+  });
+}

@@ -1,0 +1,25 @@
+// Loads the solver's wasm, inlined at build time so the page and the package need no network
+// and work from file://. Compiled synchronously on first use: the module is far below the
+// browsers' limit for main-thread compilation.
+import { initSync } from '../../pkg/procrustes_wasm.js';
+import wasmDataUrl from '../../pkg/procrustes_wasm_bg.wasm?inline';
+
+let ready = false;
+
+function decodeBase64(b64: string): Uint8Array {
+  if (typeof atob === 'function') {
+    const bin = atob(b64);
+    const out = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
+    return out;
+  }
+  return new Uint8Array(Buffer.from(b64, 'base64'));
+}
+
+/** Instantiates the wasm once; later calls are free. */
+export function ensureWasm(): void {
+  if (ready) return;
+  const b64 = wasmDataUrl.slice(wasmDataUrl.indexOf(',') + 1);
+  initSync({ module: decodeBase64(b64) });
+  ready = true;
+}
