@@ -1,11 +1,14 @@
 // Builds the calculator twice: the usual multi-file site, and (mode "single") one
 // self-contained HTML file with the wasm, JS and CSS inlined.
+import { readFileSync } from 'node:fs';
 import { defineConfig } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 
 export default defineConfig(({ mode }) => {
   const single = mode === 'single';
+  const version = JSON.parse(readFileSync(new URL('./package.json', import.meta.url), 'utf8')).version as string;
   return {
+    define: { __APP_VERSION__: JSON.stringify(version) },
     root: 'web',
     base: './',
     assetsInclude: ['**/*.wasm'],

@@ -1,0 +1,64 @@
+// A small element builder. Strings always become text nodes, never HTML, so user text (point
+// names, frame names) cannot inject markup.
+
+export type Child = Node | string | null | undefined | false | Child[];
+
+export interface Props {
+  class?: string;
+  id?: string;
+  /** Attributes, e.g. for, type, aria-*, data-*. */
+  attrs?: Record<string, string | number | boolean | undefined>;
+  /** Event listeners. */
+  on?: Partial<{ [K in keyof HTMLElementEventMap]: (e: HTMLElementEventMap[K]) => void }>;
+  /** DOM properties set after creation, e.g. value, checked. */
+  props?: Record<string, unknown>;
+}
+
+export function append(el: Node, children: Child[]): void {
+  for (const c of children) {
+    if (c === null || c === undefined || c === false) continue;
+    if (Array.isArray(c)) append(el, c);
+    else el.appendChild(typeof c === 'string' ? document.createTextNode(c) : c);
+  }
+}
+
+export function h<K extends keyof HTMLElementTagNameMap>(tag: K, props: Props = {}, ...children: Child[]): HTMLElementTagNameMap[K] {
+  const el = document.createElement(tag);
+  if (props.class) el.className = props.class;
+  if (props.id) el.id = props.id;
+  for (const [k, v] of Object.entries(props.attrs ?? {})) {
+    if (v === false || v === undefined) continue;
+    el.setAttribute(k, v === true ? '' : String(v));
+  }
+  for (const [k, f] of Object.entries(props.on ?? {})) el.addEventListener(k, f as EventListener);
+  Object.assign(el, props.props ?? {});
+  append(el, children);
+  return el;
+}
+
+/** Text that is data, not interface: numbers, IDs, frame names. Marked so the translation audit
+ * skips it. */
+export function data(text: string, cls = 'num'): HTMLSpanElement {
+  return h('span', { class: cls, attrs: { 'data-raw': true } }, text);
+}
+
+export function clear(el: Element): void {
+  el.replaceChildren();
+}
+
+/** Offers `text` as a file download. */
+export function download(name: string, text: string, type: string): void {
+  const url = URL.createObjectURL(new Blob([text], { type }));
+  const a = h('a', { attrs: { href: url, download: name } });
+  document.body.appendChild(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+let uid = 0;
+/** A unique id for label/control pairs. */
+export function nextId(prefix: string): string {
+  uid += 1;
+  return `${prefix}-${uid}`;
+}

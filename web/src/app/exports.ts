@@ -1,0 +1,133 @@
+// Exports: the residual table as CSV and the result as JSON (schema in docs/result-schema.md),
+// every number to 17 significant digits so scripts get exactly what the solver computed.
+import { fixed, full } from '../lib/format';
+import type { Pairing } from '../lib/pairing';
+import type { FitReport, Statistics, TransformReport } from '../lib/types';
+import type { MovedPoint, ResidualRow, Solved } from './compute';
+import type { AppState } from './state';
+
+export const RESULT_SCHEMA = 'procrustes-result';
+export const RESULT_VERSION = 1;
+
+/** Quotes a field when CSV needs it. */
+export function csvField(s: string): string {
+  return /[",\n\r]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
+}
+
+/** Points carried into A, as CSV. */
+export function othersCsv(points: MovedPoint[], decimals: number): string {
+  const rows = points.map((p) => [csvField(p.id), ...p.xyz.map((c) => fixed(c, decimals))].join(','));
+  return ['id,x,y,z', ...rows].join('\n') + '\n';
+}
+
+export function residualCsv(rows: ResidualRow[], unit: string, decimals: number): string {
+  const head = ['id', 'in_fit', `dx_${unit}`, `dy_${unit}`, `dz_${unit}`, `d_${unit}`, `loo_d_${unit}`].join(',');
+  const body = rows.map((r) =>
+    [csvField(r.id), r.inFit ? 1 : 0, ...[r.dx, r.dy, r.dz, r.d].map((v) => fixed(v, decimals)), Number.isNaN(r.loo) ? '' : fixed(r.loo, decimals)].join(','),
+  );
+  return [head, ...body].join('\n') + '\n';
+}
+
+/** A value tree whose numbers are written with 17 significant digits. */
+type Json = number | string | boolean | null | Json[] | { [k: string]: Json };
+
+export function stringify(v: Json, indent = ''): string {
+  const next = indent + '  ';
+  if (typeof v === 'number') return full(v);
+  if (typeof v === 'string' || typeof v === 'boolean' || v === null) return JSON.stringify(v);
+  if (Array.isArray(v)) {
+    if (v.every((x) => typeof x === 'number')) return `[${v.map((x) => full(x as number)).join(', ')}]`;
+    return `[\n${v.map((x) => next + stringify(x, next)).join(',\n')}\n${indent}]`;
+  }
+  const entries = Object.entries(v).map(([k, x]) => `${next}${JSON.stringify(k)}: ${stringify(x, next)}`);
+  return `{\n${entries.join(',\n')}\n${indent}}`;
+}
+
+const rows3 = (m: number[], n: number) => Array.from({ length: m.length / n }, (_, r) => m.slice(r * n, r * n + n));
+const nan = (x: number): number | null => (Number.isFinite(x) ? x : null);
+
+function transformJson(t: TransformReport): Json {
+  const [x, y, z] = t.cardanDegrees;
+  const [qw, qx, qy, qz] = t.quaternion;
+  return {
+    scale: t.scale,
+    scale_ppm: t.scalePpm,
+    rotation: rows3(t.rotation, 3),
+    translation: t.translation,
+    cardan_degrees: { x, y, z },
+    quaternion: { w: qw, x: qx, y: qy, z: qz },
+    axis_angle: { axis: t.axisAngle.axis, angle_degrees: t.axisAngle.angle },
+    homogeneous: rows3(t.homogeneous, 4),
+  };
+}
+
+function statsJson(s: Statistics, ids: string[]): Json {
+  return {
+    count: s.count,
+    mean_error: s.meanError,
+    rms: s.rms,
+    max_abs: s.maxAbs,
+    max_distance: s.maxDistance,
+    worst_point: s.worstPoint >= 0 ? ids[s.worstPoint] : null,
+  };
+}
+
+export interface ResultMeta {
+  tool: string;
+  version: string;
+  created: string;
+  inputHash: string;
+}
+
+export function resultJson(state: AppState, solved: Solved, pairing: Pairing, meta: ResultMeta): string {
+  const r: FitReport = solved.report;
+  const ids = pairing.pairs.map((p) => p.id);
+  const e = r.residuals;
+  const doc: Json = {
+    schema: RESULT_SCHEMA,
+    version: RESULT_VERSION,
+    tool: { name: meta.tool, version: meta.version },
+    created: meta.created,
+    input_hash: meta.inputHash,
+    direction: 'B -> A',
+    frames: { a: state.a.name, b: state.b.name },
+    length_unit: state.inputUnit,
+    model: { kind: r.model.kind, parameters: r.parameterCount, fixed_scale: r.model.kind === 'fixed_scale' ? r.model.scale : null },
+    ...(transformJson(r.transform) as Record<string, Json>),
+    inverse: transformJson(r.inverse),
+    sigma: {
+      translation: r.sigma.translation,
+      cardan_arcsec: r.sigma.cardanArcsec.map(nan),
+      rotation_arcsec: r.sigma.rotationArcsec,
+      scale_ppm: nan(r.sigma.scalePpm),
+    },
+    covariance: rows3(r.covariance, r.parameterCount),
+    statistics: {
+      used: statsJson(r.used, ids),
+      all: statsJson(r.all, ids),
+      redundancy: r.redundancy,
+      sigma0: r.sigma0,
+    },
+    residuals: pairing.pairs.map((p, i) => ({
+      id: p.id,
+      in_fit: r.inFit[i],
+      dx: e[3 * i],
+      dy: e[3 * i + 1],
+      dz: e[3 * i + 2],
+      d: r.distances[i],
+      leave_one_out: r.leaveOneOut ? nan(r.leaveOneOut[i]) : null,
+    })),
+    unmatched: { a: pairing.onlyA, b: pairing.onlyB.map((p) => p.id) },
+    warnings: r.warnings.map((w) => ({ code: w.code, message: w.message })),
+  };
+  return stringify(doc) + '\n';
+}
+
+/** A short, stable hash of the inputs (FNV-1a, 64 bits as hex), to match a report to its data. */
+export function inputHash(state: AppState): string {
+  const text = JSON.stringify([state.a.text, state.b.text, state.inputUnit, state.model, state.fixedScale, state.fixedScaleUnit, [...state.excluded].sort()]);
+  let h = 0xcbf29ce484222325n;
+  const bytes = new TextEncoder().encode(text);
+  for (const b of bytes) h = BigInt.asUintN(64, (h ^ BigInt(b)) * 0x100000001b3n);
+  return h.toString(16).padStart(16, '0').slice(0, 12);
+}

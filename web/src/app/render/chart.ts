@@ -1,0 +1,107 @@
+// Grouped bars of dx, dy and dz per point with the tolerance band, as in the paper's Figs 2-4.
+// Drawn with uPlot from columnar Float64Arrays. Each chart is drawn twice: at screen size, and
+// at twice the size for print, where CSS scales it down so lines and text stay sharp on paper.
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+import { fixed } from '../../lib/format';
+import { t } from '../../i18n/i18n';
+import { h } from '../dom';
+
+export interface ChartData {
+  ids: string[];
+  dx: Float64Array;
+  dy: Float64Array;
+  dz: Float64Array;
+}
+
+export interface ChartOptions {
+  title: string;
+  unit: string;
+  tolerance: number;
+  decimals: number;
+  /** Half-height of the y scale; charts compared side by side share it. */
+  range: number;
+}
+
+/** Half-height that shows every residual and the tolerance, with a margin. */
+export function chartRange(sets: ChartData[], tolerance: number): number {
+  let m = tolerance;
+  for (const s of sets) for (const arr of [s.dx, s.dy, s.dz]) for (const v of arr) if (Number.isFinite(v)) m = Math.max(m, Math.abs(v));
+  return m > 0 ? m * 1.15 : 1;
+}
+
+const COLORS = ['#1f5fa8', '#d0731d', '#2e8b57'];
+const BAR = 0.26;
+
+function build(data: ChartData, o: ChartOptions, target: HTMLElement, scale: number): uPlot {
+  const n = data.ids.length;
+  const xs = Float64Array.from({ length: n }, (_, i) => i + 1);
+  const series = (label: string, k: number): uPlot.Series => ({
+    label,
+    fill: COLORS[k],
+    stroke: COLORS[k],
+    width: 0,
+    points: { show: false },
+    paths: uPlot.paths.bars!({
+      disp: {
+        x0: { unit: 1, values: () => Array.from(xs, (x) => x + (k - 1) * BAR - BAR / 2) },
+        size: { unit: 1, values: () => Array.from(xs, () => BAR * 0.92) },
+      },
+    }),
+  });
+  const font = `${12 * scale}px system-ui, sans-serif`;
+  const axis = { font, stroke: '#222', grid: { stroke: '#ddd', width: scale }, ticks: { stroke: '#999', width: scale } };
+  const tolerance = (u: uPlot) => {
+    if (!(o.tolerance > 0)) return;
+    const ctx = u.ctx;
+    ctx.save();
+    ctx.strokeStyle = '#b00020';
+    ctx.lineWidth = 1.5 * scale * uPlot.pxRatio;
+    ctx.setLineDash([6 * scale * uPlot.pxRatio, 4 * scale * uPlot.pxRatio]);
+    for (const v of [o.tolerance, -o.tolerance]) {
+      const y = u.valToPos(v, 'y', true);
+      ctx.beginPath();
+      ctx.moveTo(u.bbox.left, y);
+      ctx.lineTo(u.bbox.left + u.bbox.width, y);
+      ctx.stroke();
+    }
+    ctx.restore();
+  };
+  return new uPlot(
+    {
+      width: 720 * scale,
+      height: 300 * scale,
+      title: o.title,
+      legend: { show: scale === 1 },
+      cursor: { show: scale === 1, drag: { x: false, y: false } },
+      scales: { x: { time: false, range: [0.5, n + 0.5] }, y: { range: [-o.range, o.range] } },
+      axes: [
+        { ...axis, label: t('chart.point'), labelFont: font, splits: () => Array.from(xs), values: (_u, splits) => splits.map((v) => data.ids[v - 1] ?? '') },
+        { ...axis, label: t('chart.axis', { unit: o.unit }), labelFont: font, size: 60 * scale, values: (_u, splits) => splits.map((v) => fixed(v, o.decimals)) },
+      ],
+      series: [{ label: t('chart.point') }, series(t('residuals.dx'), 0), series(t('residuals.dy'), 1), series(t('residuals.dz'), 2)],
+      hooks: { draw: [tolerance] },
+    },
+    [xs, data.dx, data.dy, data.dz] as unknown as uPlot.AlignedData,
+    target,
+  );
+}
+
+export interface ChartHandle {
+  element: HTMLElement;
+  destroy(): void;
+}
+
+export function errorChart(data: ChartData, o: ChartOptions, testId = 'chart'): ChartHandle {
+  const screen = h('div', { class: 'chart-screen no-print' });
+  const print = h('div', { class: 'chart-print print-only' });
+  const element = h(
+    'figure',
+    { class: 'chart', attrs: { 'data-testid': testId } },
+    screen,
+    print,
+    o.tolerance > 0 ? h('figcaption', {}, t('chart.tolerance', { value: `${fixed(o.tolerance, o.decimals)} ${o.unit}` })) : null,
+  );
+  const plots = [build(data, o, screen, 1), build(data, o, print, 2)];
+  return { element, destroy: () => plots.forEach((p) => p.destroy()) };
+}

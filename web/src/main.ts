@@ -1,0 +1,15 @@
+// Entry point of the calculator page.
+import './styles.css';
+import { App } from './app/app';
+import { startAudit } from './i18n/i18n';
+
+declare const __APP_VERSION__: string;
+
+// ?audit=i18n records every catalogue string shown, for the browser test that looks for text
+// outside the catalogues.
+if (new URLSearchParams(location.search).get('audit') === 'i18n') {
+  (window as unknown as { __i18nAudit: Set<string> }).__i18nAudit = startAudit();
+}
+
+const root = document.getElementById('app');
+if (root) new App(root, { store: localStorage, languages: navigator.languages ?? [navigator.language], version: __APP_VERSION__ });

@@ -1,0 +1,319 @@
+// Point-list parsing, on the paper's tables (Wang et al. 2014) in the formats users paste.
+import { describe, expect, it } from 'vitest';
+import paper from '../../tests/golden/wang2014.json';
+import { ProcrustesError } from '../src/lib/errors';
+import { parsePoints } from '../src/lib/parse';
+
+/** The ProcrustesError that f throws. */
+function failure(f: () => unknown): ProcrustesError {
+  try {
+    f();
+  } catch (e) {
+    expect(e).toBeInstanceOf(ProcrustesError);
+    return e as ProcrustesError;
+  }
+  throw new Error('expected a ProcrustesError');
+}
+
+const fails = (text: string) => failure(() => parsePoints(text));
+const first = (text: string) => parsePoints(text).points[0].xyz;
+
+/** A coordinate as the PDF prints it: four decimals in groups of three, `-1 428.320 0`. */
+function pdf(v: number, group = ' '): string {
+  const [int, frac] = v.toFixed(4).split('.');
+  return `${int.replace(/\B(?=(\d{3})+$)/g, group)}.${frac.replace(/(\d{3})(?=\d)/g, `$1${group}`)}`;
+}
+
+const tables = { a: paper.a, b: paper.b };
+const rows = (pts: number[][], f: (p: number[], i: number) => string) => pts.map(f);
+
+describe('the paper tables', () => {
+  it('parses Table 2 as printed', () => {
+    const list = parsePoints('点号\tX\tY\tZ\n1\t2 062.218 5\t-433.710 0\t-324.091 3\n2\t2 179.175 0\t-1 428.320 0\t-310.958 1');
+    expect(list.points).toEqual([
+      { id: '1', xyz: [2062.2185, -433.71, -324.0913], line: 2 },
+      { id: '2', xyz: [2179.175, -1428.32, -310.9581], line: 3 },
+    ]);
+    expect(list.header).toEqual(['点号', 'X', 'Y', 'Z']);
+    expect(list.separator).toBe('tab');
+  });
+
+  const formats: Record<string, { text: (pts: number[][]) => string; ids: boolean; sep: string; comma: boolean }> = {
+    'CSV with a header': {
+      text: (pts) => ['point,x_mm,y_mm,z_mm', ...rows(pts, (p, i) => `${paper.ids[i]},${p.join(',')}`)].join('\n'),
+      ids: true,
+      sep: 'comma',
+      comma: false,
+    },
+    'semicolons and decimal commas': {
+      text: (pts) => ['Name;X;Y;Z', ...rows(pts, (p, i) => [paper.ids[i], ...p.map((v) => String(v).replace('.', ','))].join(';'))].join('\n'),
+      ids: true,
+      sep: 'semicolon',
+      comma: true,
+    },
+    'tabs and digit groups': {
+      text: (pts) => ['点号\tX\tY\tZ', ...rows(pts, (p, i) => [paper.ids[i], ...p.map((v) => pdf(v))].join('\t'))].join('\n'),
+      ids: true,
+      sep: 'tab',
+      comma: false,
+    },
+    'spaces without IDs': {
+      text: (pts) => rows(pts, (p) => p.map((v) => String(v).padStart(12)).join('   ')).join('\n'),
+      ids: false,
+      sep: 'space',
+      comma: false,
+    },
+    'CRLF, a BOM and comments': {
+      text: (pts) => `\uFEFF# station 1\r\n\r\nid,x,y,z\r\n${rows(pts, (p, i) => `${paper.ids[i]},${p.join(',')}`).join('\r\n# ok\r\n')}\r\n`,
+      ids: true,
+      sep: 'comma',
+      comma: false,
+    },
+  };
+
+  for (const [name, format] of Object.entries(formats)) {
+    for (const [table, pts] of Object.entries(tables)) {
+      it(`reads table ${table} from ${name}`, () => {
+        const list = parsePoints(format.text(pts));
+        expect(list.points.map((p) => p.xyz)).toEqual(pts);
+        expect(list.points.map((p) => p.id)).toEqual(format.ids ? paper.ids : pts.map(() => null));
+        expect(list.hasIds).toBe(format.ids);
+        expect(list.separator).toBe(format.sep);
+        expect(list.decimalComma).toBe(format.comma);
+      });
+    }
+  }
+
+  it('keeps the physical line numbers', () => {
+    const list = parsePoints(formats['CRLF, a BOM and comments'].text(paper.a));
+    expect(list.points.map((p) => p.line)).toEqual([4, 6, 8, 10, 12, 14, 16, 18, 20]);
+  });
+});
+
+describe('separators', () => {
+  it('splits quoted comma fields with PapaParse', () => {
+    expect(parsePoints('"P 1",1,2,3\n"P,2",4,5,6').points.map((p) => p.id)).toEqual(['P 1', 'P,2']);
+  });
+
+  it('takes semicolons over commas, and decimal commas with them', () => {
+    const list = parsePoints('1,5;2,25;3\n-0,5;1e-3;+7');
+    expect(list.points.map((p) => p.xyz)).toEqual([[1.5, 2.25, 3], [-0.5, 0.001, 7]]);
+    expect(list).toMatchObject({ separator: 'semicolon', decimalComma: true, hasIds: false, header: null });
+  });
+
+  it('takes tabs over semicolons and allows decimal commas with them', () => {
+    expect(parsePoints('P;1\t1,5\t2\t3')).toMatchObject({ separator: 'tab', points: [{ id: 'P;1', xyz: [1.5, 2, 3] }] });
+  });
+
+  it('needs two commas on a line for the comma separator', () => {
+    expect(parsePoints('1,2,3').separator).toBe('comma');
+    expect(fails('P1 1,5 2 3')).toMatchObject({ code: 'decimal_comma', details: { line: 1, column: 2, text: '1,5' } });
+  });
+
+  it('splits runs of spaces, ignoring leading and trailing ones and a stray tab at the end', () => {
+    expect(parsePoints('   P1    1.5  2   3   \t')).toMatchObject({ separator: 'space', points: [{ id: 'P1', xyz: [1.5, 2, 3] }] });
+  });
+
+  it('trims IDs but keeps quoted inner spaces', () => {
+    expect(parsePoints(' P1 ;1;2;3\n" P 2 ";4;5;6').points.map((p) => p.id)).toEqual(['P1', 'P 2']);
+  });
+
+  it('reports an unclosed quote', () => {
+    const e = fails('P1,1,2,3\nP2,"4,5,6');
+    expect(e.code).toBe('quote');
+    expect(e.details).toEqual({ line: 2, column: 2 });
+    expect(e.message).toBe('line 2, column 2: a quoted field is not closed');
+  });
+});
+
+describe('numbers', () => {
+  it.each([
+    ['3 260.870 6', 3260.8706],
+    ['-1 405.306 71', -1405.30671],
+    ['1\u00A0234\u2009567.125\u202F5', 1234567.1255],
+    ['\u2212952.0458', -952.0458],
+    ['+12.5', 12.5],
+    ['1.5e-3', 0.0015],
+    ['2E+3', 2000],
+    ['-.5', -0.5],
+    ['7.', 7],
+  ])('reads %s in a tab-separated field', (text, value) => {
+    expect(first(`${text}\t0\t0`)[0]).toBe(value);
+  });
+
+  it('reads non-breaking digit groups between spaces', () => {
+    expect(first('1\u00A0234.5 0 0')).toEqual([1234.5, 0, 0]);
+  });
+
+  it('reads dots as decimals with commas between the fields', () => {
+    expect(parsePoints('1.5,2.5,3.5')).toMatchObject({ decimalComma: false, points: [{ xyz: [1.5, 2.5, 3.5] }] });
+  });
+
+  it.each(['1.2.3', '12a', 'NaN', 'Infinity', '1e400', '12 34', '1  234', '1 2345', '- 5', '0x10', '1,234.5'])(
+    'rejects %s',
+    (text) => {
+      const e = fails(`0\t${text}\t0`);
+      expect(e.code).toBe('not_a_number');
+      expect(e.details).toEqual({ line: 1, column: 2, text });
+      expect(e.message).toBe(`line 1, column 2: "${text}" is not a number`);
+    },
+  );
+
+  it('rejects a decimal-comma list separated by spaces instead of misreading it', () => {
+    expect(fails('1,5 2,5 3,5').details).toEqual({ line: 1, column: 2, text: '5 2' });
+  });
+
+  it('rejects an empty coordinate', () => {
+    const e = fails('P1,1,2,3\n\nP2,4,,6');
+    expect(e.code).toBe('empty_field');
+    expect(e.details).toEqual({ line: 3, column: 3 });
+    expect(e.message).toMatch(/^line 3, column 3: /);
+  });
+
+  it('rejects a decimal comma between spaces', () => {
+    expect(fails('1 2 3\n4 5,5 6').message).toMatch(/^line 2, column 2: "5,5" has a decimal comma/);
+  });
+
+  it('rejects decimal points and commas in one list', () => {
+    const e = fails('1,5;2;3\n4;5.5;6');
+    expect(e.code).toBe('mixed_decimal');
+    expect(e.details).toEqual({ line: 2, column: 2, text: '5.5', firstLine: 1 });
+    expect(e.message).toBe('line 2, column 2: "5.5" has a decimal point, but line 1 has a decimal comma');
+  });
+});
+
+describe('lines', () => {
+  it.each([
+    ['LF', '\n'],
+    ['CRLF', '\r\n'],
+    ['CR', '\r'],
+  ])('counts blank and comment lines with %s line ends', (_, eol) => {
+    const list = parsePoints(['\uFEFF  # a comment', '', 'A 1 2 3', '   ', '#x y z', 'B 4 5 6', ''].join(eol));
+    expect(list.points.map((p) => [p.id, p.line])).toEqual([['A', 3], ['B', 6]]);
+    expect(list.header).toBeNull();
+  });
+
+  it('names the physical line in errors after a BOM and CRLF', () => {
+    expect(fails('\uFEFFid;x;y;z\r\n\r\n# c\r\nP1;1;2;x').details).toEqual({ line: 4, column: 4, text: 'x' });
+  });
+
+  it.each(['', '\n  \r\n', '# only a comment', 'x,y,z\n# no data'])('reports no data in %j', (text) => {
+    const e = fails(text);
+    expect(e.code).toBe('empty');
+    expect(e.details).toEqual({});
+  });
+});
+
+describe('headers', () => {
+  it('finds x, y and z by name with unit suffixes, in any order', () => {
+    const list = parsePoints('Z [mm];Point;x_mm;Y(mm)\n3;P1;1;2');
+    expect(list.points).toEqual([{ id: 'P1', xyz: [1, 2, 3], line: 2 }]);
+    expect(list.header).toEqual(['Z [mm]', 'Point', 'x_mm', 'Y(mm)']);
+  });
+
+  it('joins unit tokens to the names in a space-separated header', () => {
+    expect(parsePoints('Pt X [mm] Y [mm] Z [mm]\nP1 1 2 3').header).toEqual(['Pt', 'X [mm]', 'Y [mm]', 'Z [mm]']);
+  });
+
+  it('accepts an empty top-left header cell', () => {
+    expect(parsePoints(',X,Y,Z\nP1,1,2,3').points[0]).toMatchObject({ id: 'P1', xyz: [1, 2, 3] });
+  });
+
+  it('ignores extra columns when the header names x, y and z', () => {
+    const list = parsePoints('x,y,z,sigma,name,date\n1,2,3,0.01,P1,today\n4,5,6,0.02,P2,');
+    expect(list.points.map((p) => [p.id, p.xyz])).toEqual([['P1', [1, 2, 3]], ['P2', [4, 5, 6]]]);
+  });
+
+  it('takes the fourth column as the ID when the header names the other three', () => {
+    expect(parsePoints('x;y;z;remark\n1;2;3;0,01').points[0]).toEqual({ id: '0,01', xyz: [1, 2, 3], line: 2 });
+  });
+
+  it('has no IDs with extra columns but no ID column', () => {
+    expect(parsePoints('x;y;z;sigma;t\n1;2;3;0,01;20').points[0]).toEqual({ id: null, xyz: [1, 2, 3], line: 2 });
+  });
+
+  it('takes the ID column by name when the axes are not named', () => {
+    expect(parsePoints('East;North;Height;Pt\n1;2;3;4').points[0]).toMatchObject({ id: '4', xyz: [1, 2, 3] });
+    expect(parsePoints('Name,E,N,H\n1,2,3,4').points[0]).toMatchObject({ id: '1', xyz: [2, 3, 4] });
+  });
+
+  it('takes only the first line as a header', () => {
+    expect(fails('1,2,3\nx,y,z').details).toEqual({ line: 2, column: 1, text: 'x' });
+  });
+
+  it('does not take a first line with a typo for a header', () => {
+    expect(fails('P1,1,2x,3\nP2,4,5,6').details).toEqual({ line: 1, column: 3, text: '2x' });
+  });
+});
+
+describe('columns and IDs', () => {
+  it('takes the first of four numeric columns as the ID', () => {
+    expect(parsePoints('1 10 20 30\n2 11 21 31').points.map((p) => [p.id, p.xyz])).toEqual([
+      ['1', [10, 20, 30]],
+      ['2', [11, 21, 31]],
+    ]);
+  });
+
+  it('takes the last column as the ID when the first is all numbers and the last mostly not', () => {
+    expect(parsePoints('1,2,3,P1\n4,5,6,P2\n7,8,9,10').points.map((p) => [p.id, p.xyz])).toEqual([
+      ['P1', [1, 2, 3]],
+      ['P2', [4, 5, 6]],
+      ['10', [7, 8, 9]],
+    ]);
+    // One bad value in the last column is a typo, not an ID column.
+    expect(fails('1,2,3,4\n5,6,7,8x').details).toEqual({ line: 2, column: 4, text: '8x' });
+  });
+
+  it('takes the first column as the ID when some IDs are numbers', () => {
+    expect(parsePoints('101,1,2,3\nTP2,4,5,6').points.map((p) => [p.id, p.xyz[0]])).toEqual([['101', 1], ['TP2', 4]]);
+  });
+
+  it('does not guess an ID in a middle column', () => {
+    expect(fails('1,P1,2,3').details).toEqual({ line: 1, column: 2, text: 'P1' });
+  });
+
+  it('reads an ID column that is empty throughout as no IDs', () => {
+    expect(parsePoints('1;2;3;\n4;5;6;')).toMatchObject({ hasIds: false, points: [{ id: null, xyz: [1, 2, 3] }, { id: null }] });
+  });
+
+  it('rejects rows with and without IDs', () => {
+    const e = fails('P1,1,2,3\n,4,5,6');
+    expect(e.code).toBe('mixed_ids');
+    expect(e.details).toEqual({ line: 2, column: 1, idLine: 1 });
+    expect(e.message).toBe('line 2, column 1: the ID is empty, but line 1 has one');
+  });
+
+  it('rejects a duplicate ID, naming both lines', () => {
+    const e = fails('P1 1 2 3\nP2 4 5 6\n\nP1 7 8 9');
+    expect(e.code).toBe('duplicate_id');
+    expect(e.details).toEqual({ id: 'P1', line: 4, column: 1, firstLine: 1 });
+    expect(e.message).toBe('line 4, column 1: ID "P1" is already used on line 1');
+  });
+
+  it('compares IDs after trimming and case-sensitively', () => {
+    expect(fails('P1;1;2;3\n  P1 ;4;5;6').code).toBe('duplicate_id');
+    expect(parsePoints('P1;1;2;3\np1;4;5;6').points).toHaveLength(2);
+  });
+
+  it('rejects a row with a different field count', () => {
+    const e = fails('# c\nP1,1,2,3\nP2,4,5');
+    expect(e.code).toBe('columns');
+    expect(e.details).toEqual({ line: 3, expected: 4, found: 3, firstLine: 2 });
+    expect(e.message).toBe('line 3: 3 fields, but line 2 has 4');
+  });
+
+  it('rejects fewer than three fields', () => {
+    const e = fails('\n1 2\n3 4');
+    expect(e.code).toBe('too_few_columns');
+    expect(e.details).toEqual({ line: 2, found: 2 });
+    expect(e.message).toMatch(/^line 2: /);
+  });
+
+  it('rejects more than four fields without a header naming x, y and z', () => {
+    const e = fails('P1,1,2,3,4');
+    expect(e.code).toBe('too_many_columns');
+    expect(e.details).toEqual({ line: 1, found: 5 });
+    expect(e.message).toMatch(/^line 1: 5 fields/);
+    expect(fails('a,b,c,d,e\n1,2,3,4,5').code).toBe('too_many_columns');
+  });
+});
