@@ -29,16 +29,16 @@ describe('one point per bar end', () => {
       'left.bar.B,22,23,24',
     ].join('\n');
     expect(parseBars(text)).toEqual([
-      { id: 'bar1', end1: [1, 2, 3], end2: [4, 5, 6], lines: [2, 3] },
-      { id: 'bar2', end1: [7, 8, 9], end2: [10, 11, 12], lines: [5, 4] },
-      { id: 'B3', end1: [13, 14, 15], end2: [16, 17, 18], lines: [9, 7] },
-      { id: 'left.bar', end1: [19, 20, 21], end2: [22, 23, 24], lines: [8, 10] },
+      { id: 'bar1', end1: [1, 2, 3], end2: [4, 5, 6], lines: [2, 3], endIds: ['bar1-a', 'bar1-b'] },
+      { id: 'bar2', end1: [7, 8, 9], end2: [10, 11, 12], lines: [5, 4], endIds: ['bar2_a', 'bar2_b'] },
+      { id: 'B3', end1: [13, 14, 15], end2: [16, 17, 18], lines: [9, 7], endIds: ['B3-1', 'B3-2'] },
+      { id: 'left.bar', end1: [19, 20, 21], end2: [22, 23, 24], lines: [8, 10], endIds: ['left.bar.A', 'left.bar.B'] },
     ]);
   });
 
   it('uses the point parser: decimal commas, digit groups, comments', () => {
     expect(parseBars('# bar\nbar1-a\t1 000,5\t0\t0\nbar1-b\t2 000,25\t0\t0')).toEqual([
-      { id: 'bar1', end1: [1000.5, 0, 0], end2: [2000.25, 0, 0], lines: [2, 3] },
+      { id: 'bar1', end1: [1000.5, 0, 0], end2: [2000.25, 0, 0], lines: [2, 3], endIds: ['bar1-a', 'bar1-b'] },
     ]);
   });
 

@@ -94,7 +94,8 @@ describe('coordinates', () => {
   });
 
   it('gives the paper tables back for the pairs, with B shuffled', () => {
-    const text = (pts: number[][], order: number[]) => order.map((i) => `${paper.ids[i]},${pts[i].join(',')}`).join('\n');
+    const text = (pts: number[][], order: number[]) =>
+      order.map((i) => `${paper.ids[i]},${pts[i].join(',')}`).join('\n');
     const a = parsePoints(text(paper.a, [0, 1, 2, 3, 4, 5, 6, 7, 8]));
     const b = parsePoints(text(paper.b, [8, 3, 0, 5, 1, 7, 2, 6, 4]));
     const { pairs } = pairPoints(a, b);

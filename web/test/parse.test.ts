@@ -24,12 +24,46 @@ function pdf(v: number, group = ' '): string {
   return `${int.replace(/\B(?=(\d{3})+$)/g, group)}.${frac.replace(/(\d{3})(?=\d)/g, `$1${group}`)}`;
 }
 
-const tables = { a: paper.a, b: paper.b };
-const rows = (pts: number[][], f: (p: number[], i: number) => string) => pts.map(f);
+/** The rows of a table: ID, then the coordinates written by cell, joined by sep. */
+const withIds = (pts: number[][], sep: string, cell: (v: number) => string) =>
+  pts.map((p, i) => [paper.ids[i], ...p.map(cell)].join(sep));
+
+interface Format {
+  text: (pts: number[][]) => string;
+  sep: string;
+  ids?: boolean;
+  comma?: boolean;
+}
+
+const formats: Record<string, Format> = {
+  'CSV with a header': {
+    text: (pts) => ['point,x_mm,y_mm,z_mm', ...withIds(pts, ',', String)].join('\n'),
+    sep: 'comma',
+  },
+  'semicolons and decimal commas': {
+    text: (pts) => ['Name;X;Y;Z', ...withIds(pts, ';', (v) => String(v).replace('.', ','))].join('\n'),
+    sep: 'semicolon',
+    comma: true,
+  },
+  'tabs and digit groups': {
+    text: (pts) => ['点号\tX\tY\tZ', ...withIds(pts, '\t', (v) => pdf(v))].join('\n'),
+    sep: 'tab',
+  },
+  'spaces without IDs': {
+    text: (pts) => pts.map((p) => p.map((v) => String(v).padStart(12)).join('   ')).join('\n'),
+    sep: 'space',
+    ids: false,
+  },
+  'CRLF, a BOM and comments': {
+    text: (pts) => `\uFEFF# station 1\r\n\r\nid,x,y,z\r\n${withIds(pts, ',', String).join('\r\n# ok\r\n')}\r\n`,
+    sep: 'comma',
+  },
+};
 
 describe('the paper tables', () => {
   it('parses Table 2 as printed', () => {
-    const list = parsePoints('点号\tX\tY\tZ\n1\t2 062.218 5\t-433.710 0\t-324.091 3\n2\t2 179.175 0\t-1 428.320 0\t-310.958 1');
+    const text = '点号\tX\tY\tZ\n1\t2 062.218 5\t-433.710 0\t-324.091 3\n2\t2 179.175 0\t-1 428.320 0\t-310.958 1';
+    const list = parsePoints(text);
     expect(list.points).toEqual([
       { id: '1', xyz: [2062.2185, -433.71, -324.0913], line: 2 },
       { id: '2', xyz: [2179.175, -1428.32, -310.9581], line: 3 },
@@ -38,48 +72,13 @@ describe('the paper tables', () => {
     expect(list.separator).toBe('tab');
   });
 
-  const formats: Record<string, { text: (pts: number[][]) => string; ids: boolean; sep: string; comma: boolean }> = {
-    'CSV with a header': {
-      text: (pts) => ['point,x_mm,y_mm,z_mm', ...rows(pts, (p, i) => `${paper.ids[i]},${p.join(',')}`)].join('\n'),
-      ids: true,
-      sep: 'comma',
-      comma: false,
-    },
-    'semicolons and decimal commas': {
-      text: (pts) => ['Name;X;Y;Z', ...rows(pts, (p, i) => [paper.ids[i], ...p.map((v) => String(v).replace('.', ','))].join(';'))].join('\n'),
-      ids: true,
-      sep: 'semicolon',
-      comma: true,
-    },
-    'tabs and digit groups': {
-      text: (pts) => ['点号\tX\tY\tZ', ...rows(pts, (p, i) => [paper.ids[i], ...p.map((v) => pdf(v))].join('\t'))].join('\n'),
-      ids: true,
-      sep: 'tab',
-      comma: false,
-    },
-    'spaces without IDs': {
-      text: (pts) => rows(pts, (p) => p.map((v) => String(v).padStart(12)).join('   ')).join('\n'),
-      ids: false,
-      sep: 'space',
-      comma: false,
-    },
-    'CRLF, a BOM and comments': {
-      text: (pts) => `\uFEFF# station 1\r\n\r\nid,x,y,z\r\n${rows(pts, (p, i) => `${paper.ids[i]},${p.join(',')}`).join('\r\n# ok\r\n')}\r\n`,
-      ids: true,
-      sep: 'comma',
-      comma: false,
-    },
-  };
-
-  for (const [name, format] of Object.entries(formats)) {
-    for (const [table, pts] of Object.entries(tables)) {
+  for (const [name, { text, sep, ids = true, comma = false }] of Object.entries(formats)) {
+    for (const [table, pts] of Object.entries({ a: paper.a, b: paper.b })) {
       it(`reads table ${table} from ${name}`, () => {
-        const list = parsePoints(format.text(pts));
+        const list = parsePoints(text(pts));
         expect(list.points.map((p) => p.xyz)).toEqual(pts);
-        expect(list.points.map((p) => p.id)).toEqual(format.ids ? paper.ids : pts.map(() => null));
-        expect(list.hasIds).toBe(format.ids);
-        expect(list.separator).toBe(format.sep);
-        expect(list.decimalComma).toBe(format.comma);
+        expect(list.points.map((p) => p.id)).toEqual(ids ? paper.ids : pts.map(() => null));
+        expect(list).toMatchObject({ hasIds: ids, separator: sep, decimalComma: comma });
       });
     }
   }
@@ -102,7 +101,8 @@ describe('separators', () => {
   });
 
   it('takes tabs over semicolons and allows decimal commas with them', () => {
-    expect(parsePoints('P;1\t1,5\t2\t3')).toMatchObject({ separator: 'tab', points: [{ id: 'P;1', xyz: [1.5, 2, 3] }] });
+    const list = parsePoints('P;1\t1,5\t2\t3');
+    expect(list).toMatchObject({ separator: 'tab', points: [{ id: 'P;1', xyz: [1.5, 2, 3] }] });
   });
 
   it('needs two commas on a line for the comma separator', () => {
@@ -111,7 +111,8 @@ describe('separators', () => {
   });
 
   it('splits runs of spaces, ignoring leading and trailing ones and a stray tab at the end', () => {
-    expect(parsePoints('   P1    1.5  2   3   \t')).toMatchObject({ separator: 'space', points: [{ id: 'P1', xyz: [1.5, 2, 3] }] });
+    const list = parsePoints('   P1    1.5  2   3   \t');
+    expect(list).toMatchObject({ separator: 'space', points: [{ id: 'P1', xyz: [1.5, 2, 3] }] });
   });
 
   it('trims IDs but keeps quoted inner spaces', () => {
@@ -149,15 +150,14 @@ describe('numbers', () => {
     expect(parsePoints('1.5,2.5,3.5')).toMatchObject({ decimalComma: false, points: [{ xyz: [1.5, 2.5, 3.5] }] });
   });
 
-  it.each(['1.2.3', '12a', 'NaN', 'Infinity', '1e400', '12 34', '1  234', '1 2345', '- 5', '0x10', '1,234.5'])(
-    'rejects %s',
-    (text) => {
-      const e = fails(`0\t${text}\t0`);
-      expect(e.code).toBe('not_a_number');
-      expect(e.details).toEqual({ line: 1, column: 2, text });
-      expect(e.message).toBe(`line 1, column 2: "${text}" is not a number`);
-    },
-  );
+  const malformed = ['1.2.3', '12a', 'NaN', 'Infinity', '1e400', '- 5', '0x10', '1,234.5'];
+  const badGroups = ['12 34', '1  234', '1 2345', '1.23 4', '1.234 5678'];
+  it.each([...malformed, ...badGroups])('rejects %s', (text) => {
+    const e = fails(`0\t${text}\t0`);
+    expect(e.code).toBe('not_a_number');
+    expect(e.details).toEqual({ line: 1, column: 2, text });
+    expect(e.message).toBe(`line 1, column 2: "${text}" is not a number`);
+  });
 
   it('rejects a decimal-comma list separated by spaces instead of misreading it', () => {
     expect(fails('1,5 2,5 3,5').details).toEqual({ line: 1, column: 2, text: '5 2' });
@@ -273,7 +273,8 @@ describe('columns and IDs', () => {
   });
 
   it('reads an ID column that is empty throughout as no IDs', () => {
-    expect(parsePoints('1;2;3;\n4;5;6;')).toMatchObject({ hasIds: false, points: [{ id: null, xyz: [1, 2, 3] }, { id: null }] });
+    const list = parsePoints('1;2;3;\n4;5;6;');
+    expect(list).toMatchObject({ hasIds: false, points: [{ id: null, xyz: [1, 2, 3] }, { id: null }] });
   });
 
   it('rejects rows with and without IDs', () => {

@@ -9,11 +9,14 @@ import { clear, download, h } from './dom';
 import { exampleState } from './example';
 import { inputHash, othersCsv, residualCsv, resultJson } from './exports';
 import { errorText } from './messages';
+import { barsView, type BarsView } from './render/bars';
 import { errorChart, chartRange, type ChartHandle } from './render/chart';
+import { comparisonView, externalEditors } from './render/compare';
 import { pane, type PaneHandle } from './render/inputs';
 import { options } from './render/options';
 import { others, type OthersView } from './render/others';
 import { residualTable } from './render/residuals';
+import { reportHeader } from './render/report';
 import { results } from './render/results';
 import { fromSession, loadFrom, saveTo, toSession, type Store } from './session';
 import { emptyState, type AppState, type SortColumn } from './state';
@@ -40,6 +43,8 @@ export class App {
   private state: AppState;
   private panes: PaneHandle[] = [];
   private othersView: OthersView | null = null;
+  private barsView: BarsView | null = null;
+  private compareHost = h('div', { class: 'compare-host' });
   private resultHost = h('div', { class: 'result-host' });
   private charts: ChartHandle[] = [];
   private moved: Outcome<MovedPoint[]> | null = null;
@@ -79,12 +84,19 @@ export class App {
       pane('b', this.state.b, (p) => this.update({ b: { ...this.state.b, ...p } })),
     ];
     this.othersView = others(this.state, (text) => this.update({ otherPoints: text }), () => this.downloadOthers());
+    this.barsView = barsView(this.state, (p) => this.update({ bars: { ...this.state.bars, ...p } }));
     this.root.append(
       this.header(),
       h('main', {},
         h('div', { class: 'panes' }, this.panes.map((p) => p.element)),
         options(this.state, (p) => this.update(p)),
         this.resultHost,
+        h('section', { class: 'comparison', attrs: { 'aria-labelledby': 'compare-title' } },
+          h('h2', { id: 'compare-title' }, t('compare.title')),
+          h('div', { class: 'no-print' }, externalEditors(this.state, { set: (externals) => this.update({ externals }) })),
+          this.compareHost,
+        ),
+        this.barsView.element,
         this.othersView.element,
       ),
       h('footer', {}, h('p', {}, t('app.offline')), h('p', {}, t('app.method')), h('p', {}, t('app.version', { version: this.env.version }))),
@@ -186,8 +198,10 @@ export class App {
     this.charts.forEach((ch) => ch.destroy());
     this.charts = [];
     clear(this.resultHost);
+    clear(this.compareHost);
     this.moved = this.transformOtherPoints(c);
     this.othersView?.show(this.moved);
+    this.barsView?.show(c.bars);
     this.env.onResult?.(c.solved?.ok ? c.solved.value : null, c.pairing?.ok ? c.pairing.value : null);
     if (!c.pairing) {
       this.resultHost.append(h('p', { class: 'hint' }, t('results.none')));
@@ -222,6 +236,8 @@ export class App {
       range: chartRange([chartData], this.state.tolerance),
     });
     this.charts.push(chart);
+    const meta = this.meta();
+    this.resultHost.prepend(reportHeader(this.state, { date: new Date(meta.created), version: meta.version, hash: meta.inputHash }, t(`method.${solved.report.model.kind}`)));
     this.resultHost.append(
       results(this.state, solved, pairing),
       residualTable(this.state, solved.rows, {
@@ -232,6 +248,11 @@ export class App {
       }),
       h('section', { class: 'charts', attrs: { 'aria-label': t('chart.title') } }, chart.element),
     );
+    if (c.comparison) {
+      const view = comparisonView(this.state, c.comparison, pairing, solved.residualFactor);
+      this.charts.push(...view.charts);
+      this.compareHost.append(view.element);
+    }
   }
 
   private meta() {

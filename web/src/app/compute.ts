@@ -1,8 +1,11 @@
 // Everything derived from the state: parsed lists, pairing, the fit, the residual rows. DOM-free,
 // so vitest runs it in Node against the real wasm.
+import { parseBars } from '../lib/bars';
+import { compareMethods, type Comparison } from '../lib/compare';
 import { ProcrustesError } from '../lib/errors';
 import { pairPoints, coordinates, type Pairing } from '../lib/pairing';
 import { parsePoints, type ParsedList } from '../lib/parse';
+import { checkBars, type BarCheck } from '../lib/scale-bars';
 import { applyTransform, fit } from '../lib/solver';
 import type { FitReport, Model } from '../lib/types';
 import { lengthFactor } from '../lib/units';
@@ -45,6 +48,10 @@ export interface Computation {
   b: Outcome<ParsedList> | null;
   pairing: Outcome<Pairing> | null;
   solved: Outcome<Solved> | null;
+  /** Parsed external results, in the state's order (null for an empty one). */
+  externals: (Outcome<ParsedList> | null)[];
+  comparison: Comparison | null;
+  bars: Outcome<BarCheck> | null;
 }
 
 /** The model the state asks for. */
@@ -94,13 +101,36 @@ export function solve(state: AppState, a: ParsedList, b: ParsedList, pairing: Pa
 export function compute(state: AppState): Computation {
   const a = parsed(state.a.text);
   const b = parsed(state.b.text);
-  const out: Computation = { a, b, pairing: null, solved: null };
+  const externals = state.externals.map((e) => parsed(e.text));
+  const out: Computation = { a, b, pairing: null, solved: null, externals, comparison: null, bars: null };
   if (!a?.ok || !b?.ok) return out;
   out.pairing = attempt(() => pairPoints(a.value, b.value));
   if (!out.pairing.ok) return out;
   const pairing = out.pairing.value;
   const model = modelOf(state);
   out.solved = model.ok ? attempt(() => solve(state, a.value, b.value, pairing, model.value)) : model;
+  if (!out.solved.ok) return out;
+  const excluded = new Set(state.excluded);
+  const usable = state.externals.flatMap((e, i) => {
+    const p = externals[i];
+    return p?.ok ? [{ name: e.name, list: p.value }] : [];
+  });
+  out.comparison = compareMethods(a.value, b.value, pairing, {
+    weights: pairing.pairs.map((p) => (excluded.has(p.id) ? 0 : 1)),
+    fixedScale: model.ok && model.value.kind === 'fixed_scale' ? model.value.scale : undefined,
+    externals: usable,
+  });
+  const comparison = out.comparison;
+  if (state.bars.text.trim() !== '') {
+    out.bars = attempt(() => {
+      const nominal = Number(state.bars.nominal.trim());
+      if (state.bars.nominal.trim() === '' || !(nominal > 0) || !Number.isFinite(nominal)) {
+        throw new ProcrustesError('invalid_nominal_text', { text: state.bars.nominal }, `nominal length "${state.bars.nominal}" is not a positive number`);
+      }
+      const u = state.bars.uncertainty.trim() === '' ? NaN : Number(state.bars.uncertainty);
+      return checkBars(parseBars(state.bars.text), nominal, u, comparison.methods, usable);
+    });
+  }
   return out;
 }
 

@@ -21,6 +21,8 @@ export interface Bar {
   end2: [number, number, number];
   /** The lines of end 1 and end 2 (the same line for one-row bars). */
   lines: [number, number];
+  /** The point IDs of end 1 and end 2, when each end is its own point (`bar1-a`, `bar1-b`). */
+  endIds?: [string, string];
 }
 
 /** Parses bar ends; the layout follows from the field count of the first row. */
@@ -86,6 +88,7 @@ function barEnds(list: ParsedList): Bar[] {
       const line = (end1 ?? end2)!.line;
       throw new ProcrustesError('bar_incomplete', { bar: id, line }, `line ${line}: bar "${id}" has only one end`);
     }
-    return { id, end1: end1.xyz, end2: end2.xyz, lines: [end1.line, end2.line] };
+    const endIds: [string, string] = [end1.id as string, end2.id as string];
+    return { id, end1: end1.xyz, end2: end2.xyz, lines: [end1.line, end2.line], endIds };
   });
 }

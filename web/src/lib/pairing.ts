@@ -4,7 +4,7 @@ import type { ParsedList } from './parse';
 
 export interface Pairing {
   byId: boolean;
-  /** Common points: index into list A and list B, and the ID (or the 1-based row number as a string when pairing by order). */
+  /** Common points: index into list A and list B, and the ID (the 1-based row number when pairing by order). */
   pairs: { id: string; a: number; b: number }[];
   /** IDs (or row numbers) in A without a partner. */
   onlyA: string[];

@@ -63,7 +63,8 @@ function splitDelimited(text: string, line: number, delimiter: string): string[]
   const fields = result.data[0] ?? [];
   if (result.errors.length > 0) {
     const column = fields.length;
-    throw new ProcrustesError('quote', { line, column }, `line ${line}, column ${column}: a quoted field is not closed`);
+    const message = `line ${line}, column ${column}: a quoted field is not closed`;
+    throw new ProcrustesError('quote', { line, column }, message);
   }
   return fields;
 }
@@ -72,9 +73,9 @@ function splitDelimited(text: string, line: number, delimiter: string): string[]
 // digits to a group away from the decimal mark, so `5 2` (a misread decimal-comma list) fails.
 const GROUP = '[ \\u00A0\\u2009\\u202F]';
 const SIGN = '[+\\-\\u2212]';
-const NUMBER = new RegExp(
-  `^(${SIGN}?)(\\d{1,3}(?:${GROUP}\\d{3})+|\\d+)?(?:([.,])((?:\\d{3}${GROUP})+\\d{1,3}|\\d+)?)?(?:[eE](${SIGN}?\\d+))?$`,
-);
+const INT = `\\d{1,3}(?:${GROUP}\\d{3})+|\\d+`;
+const FRAC = `(?:\\d{3}${GROUP})+\\d{1,3}|\\d+`;
+const NUMBER = new RegExp(`^(${SIGN}?)(${INT})?(?:([.,])(${FRAC})?)?(?:[eE](${SIGN}?\\d+))?$`);
 
 function scan(text: string): { value: number; mark: string | undefined } | null {
   const m = NUMBER.exec(text);
@@ -109,7 +110,9 @@ export class NumberReader {
     const where = `line ${line}, column ${column}`;
     if (text === '') throw new ProcrustesError('empty_field', { line, column }, `${where}: the coordinate is empty`);
     const r = scan(text);
-    if (r === null) throw new ProcrustesError('not_a_number', { line, column, text }, `${where}: "${text}" is not a number`);
+    if (r === null) {
+      throw new ProcrustesError('not_a_number', { line, column, text }, `${where}: "${text}" is not a number`);
+    }
     if (r.mark === ',' && !this.commaAllowed) {
       throw new ProcrustesError(
         'decimal_comma',
@@ -137,7 +140,11 @@ export class NumberReader {
  * fewer) are words rather than numbers. With the space separator, unit tokens such as
  * `[mm]` are joined to the name before them.
  */
-export function splitHeader(rows: Row[], separator: Separator, numbers: NumberReader): { header: Row | null; data: Row[] } {
+export function splitHeader(
+  rows: Row[],
+  separator: Separator,
+  numbers: NumberReader,
+): { header: Row | null; data: Row[] } {
   const [first, ...rest] = rows;
   const words = first.fields.filter((f) => f !== '' && !numbers.isNumber(f)).length;
   if (words < Math.min(3, first.fields.length)) return { header: null, data: rows };
@@ -159,7 +166,7 @@ export function checkColumns(rows: Row[]): number {
   const first = rows[0];
   const expected = first.fields.length;
   for (const { line, fields } of rows) {
-    if (false) {
+    if (fields.length !== expected) {
       throw new ProcrustesError(
         'columns',
         { line, expected, found: fields.length, firstLine: first.line },
@@ -215,7 +222,8 @@ export function parsePoints(text: string): ParsedList {
     const [x, y, z] = xyz.map((c) => numbers.read(fields[c], line, c + 1));
     return { id: ids?.[i] ?? null, xyz: [x, y, z], line };
   });
-  return { points, hasIds: ids !== null, header: header?.fields ?? null, separator, decimalComma: numbers.decimalComma };
+  const decimalComma = numbers.decimalComma;
+  return { points, hasIds: ids !== null, header: header?.fields ?? null, separator, decimalComma };
 }
 
 const AXIS = /^([xyz])(?![a-z0-9])/i;
@@ -226,7 +234,8 @@ function layout(header: Row | null, data: Row[], numbers: NumberReader): { xyz: 
   const { line, fields } = header ?? data[0];
   const count = fields.length;
   if (count < 3) {
-    throw new ProcrustesError('too_few_columns', { line, found: count }, `line ${line}: ${count} fields; x, y and z need 3`);
+    const message = `line ${line}: ${count} fields; x, y and z need 3`;
+    throw new ProcrustesError('too_few_columns', { line, found: count }, message);
   }
   const names = header?.fields ?? [];
   const xyz = ['x', 'y', 'z'].map((a) => names.findIndex((n) => AXIS.exec(n)?.[1].toLowerCase() === a));

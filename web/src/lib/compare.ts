@@ -1,0 +1,116 @@
+// Method comparison on the same common points: the 7-parameter fit, the rigid fit, a fixed-scale
+// fit, and any number of external results (B's points carried into A by another tool), scored
+// with the same statistics over the same points.
+import { ProcrustesError } from './errors';
+import { coordinates, type Pairing } from './pairing';
+import type { ParsedList } from './parse';
+import { fit, score } from './solver';
+import type { Model, Statistics, TransformParams } from './types';
+
+export interface ExternalInput {
+  name: string;
+  list: ParsedList;
+}
+
+export interface MethodResult {
+  /** 'similarity', 'rigid', 'fixed_scale', or 'external'. */
+  kind: Model['kind'] | 'external';
+  /** The external result's name; empty for the fitted methods. */
+  name: string;
+  /** Statistics over the common points in the fit that this method carried into A. */
+  stats: Statistics | null;
+  error: ProcrustesError | null;
+  /** Residuals B′ − A per common point, NaN where the method gave no point. */
+  residuals: Float64Array;
+  /** The fitted transform; null for external results. */
+  transform: TransformParams | null;
+  /** For external results: the common-point IDs it lacks. */
+  missing: string[];
+}
+
+export const FIGURES = ['meanError', 'rmsX', 'rmsY', 'rmsZ', 'maxX', 'maxY', 'maxZ', 'maxDistance'] as const;
+export type Figure = (typeof FIGURES)[number];
+
+export function figure(s: Statistics, f: Figure): number {
+  switch (f) {
+    case 'meanError':
+      return s.meanError;
+    case 'maxDistance':
+      return s.maxDistance;
+    default:
+      return (f.startsWith('rms') ? s.rms : s.maxAbs)['XYZ'.indexOf(f.slice(-1))];
+  }
+}
+
+export interface Comparison {
+  methods: MethodResult[];
+  /** For each figure, the indices of the methods with the smallest value (ties share). */
+  best: Record<Figure, number[]>;
+}
+
+export interface CompareOptions {
+  /** One weight per common pair; 0 leaves the point out, as in the fit. */
+  weights: number[];
+  /** A fixed scale factor, to add the fixed-scale model. */
+  fixedScale?: number;
+  externals: ExternalInput[];
+}
+
+function failed(kind: MethodResult['kind'], name: string, n: number, error: unknown): MethodResult {
+  if (!(error instanceof ProcrustesError)) throw error;
+  return { kind, name, stats: null, error, residuals: new Float64Array(n).fill(NaN), transform: null, missing: [] };
+}
+
+function fitted(model: Model, ca: Float64Array, cb: Float64Array, weights: number[]): MethodResult {
+  try {
+    const r = fit(ca, cb, { model, weights, diagnosticsLimit: 0 });
+    return { kind: model.kind, name: '', stats: r.used, error: null, residuals: r.residuals, transform: r.transform, missing: [] };
+  } catch (e) {
+    return failed(model.kind, '', weights.length, e);
+  }
+}
+
+/** Scores an external result; it pairs by ID when it has IDs, by B's row order otherwise. */
+function external(ext: ExternalInput, a: ParsedList, pairing: Pairing, weights: number[]): MethodResult {
+  const n = pairing.pairs.length;
+  const byId = new Map(ext.list.points.map((p, i) => [p.id, i]));
+  const index = pairing.pairs.map((p) => (ext.list.hasIds ? byId.get(p.id) : p.b < ext.list.points.length ? p.b : undefined));
+  const residuals = new Float64Array(3 * n).fill(NaN);
+  const chosen = index.flatMap((j, i) => (j !== undefined && weights[i] > 0 ? [i] : []));
+  try {
+    const moved = coordinates(ext.list, chosen.map((i) => index[i] as number));
+    const s = score(moved, coordinates(a, chosen.map((i) => pairing.pairs[i].a)));
+    chosen.forEach((i, k) => residuals.set(s.residuals.subarray(3 * k, 3 * k + 3), 3 * i));
+    // Points out of the fit are still scored for the residual columns, not for the statistics.
+    pairing.pairs.forEach((p, i) => {
+      const j = index[i];
+      if (j === undefined || weights[i] > 0) return;
+      const q = ext.list.points[j].xyz;
+      const r = a.points[p.a].xyz;
+      residuals.set([q[0] - r[0], q[1] - r[1], q[2] - r[2]], 3 * i);
+    });
+    const missing = pairing.pairs.flatMap((p, i) => (index[i] === undefined ? [p.id] : []));
+    return { kind: 'external', name: ext.name, stats: s.stats, error: null, residuals, transform: null, missing };
+  } catch (e) {
+    return failed('external', ext.name, n, e);
+  }
+}
+
+export function compareMethods(a: ParsedList, b: ParsedList, pairing: Pairing, options: CompareOptions): Comparison {
+  const ca = coordinates(a, pairing.pairs.map((p) => p.a));
+  const cb = coordinates(b, pairing.pairs.map((p) => p.b));
+  const models: Model[] = [{ kind: 'similarity' }, { kind: 'rigid' }];
+  if (options.fixedScale !== undefined) models.push({ kind: 'fixed_scale', scale: options.fixedScale });
+  const methods = [
+    ...models.map((m) => fitted(m, ca, cb, options.weights)),
+    ...options.externals.map((e) => external(e, a, pairing, options.weights)),
+  ];
+  const best = Object.fromEntries(
+    FIGURES.map((f) => {
+      const values = methods.map((m) => (m.stats ? figure(m.stats, f) : Infinity));
+      const min = Math.min(...values);
+      return [f, Number.isFinite(min) ? values.flatMap((v, i) => (v === min ? [i] : [])) : []];
+    }),
+  ) as Record<Figure, number[]>;
+  return { methods, best };
+}
