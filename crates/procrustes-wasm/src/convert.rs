@@ -1,5 +1,9 @@
 //! Conversions at the boundary: flat arrays to point triples, names to models, errors to
 //! `JsError`s that carry a machine-readable code and details.
+//!
+//! Nothing here formats a float as text: floats cross as `"f64:<16 hex digits of the bits>"`,
+//! exact and cheap, and the TypeScript side writes every message from its catalogues. That keeps
+//! Rust's float formatting (and the core's English `Display` texts) out of the wasm.
 
 use procrustes::{Axis, Error, Frame, Model, Warning};
 use wasm_bindgen::JsError;
@@ -16,7 +20,7 @@ pub(crate) fn triples<'a>(flat: &'a [f64], frame: &str) -> Result<&'a [[f64; 3]]
 
 pub(crate) fn shape_error(what: &str, per_item: usize) -> JsError {
     JsError::new(&format!(
-        "shape\t{{\"what\":\"{what}\",\"per\":{per_item}}}\tthe {what} array must hold {per_item} numbers per item"
+        "shape\t{{\"what\":\"{what}\",\"per\":{per_item}}}"
     ))
 }
 
@@ -27,7 +31,7 @@ pub(crate) fn model(kind: &str, fixed_scale: f64) -> Result<Model, JsError> {
         "fixed_scale" => Model::FixedScale(fixed_scale),
         other => {
             return Err(JsError::new(&format!(
-                "model\t{{\"model\":{}}}\tunknown model {other:?}; use similarity, rigid or fixed_scale",
+                "model\t{{\"model\":{}}}",
                 json_string(other)
             )))
         }
@@ -50,10 +54,10 @@ fn json_string(s: &str) -> String {
     out
 }
 
-/// A JSON number; JSON has no NaN or infinity, so those become null.
+/// A float for the details: its bits as `"f64:…"`, or null for NaN and infinities.
 pub(crate) fn json_number(x: f64) -> String {
     if x.is_finite() {
-        format!("{x:?}")
+        format!("\"f64:{:016x}\"", x.to_bits())
     } else {
         "null".into()
     }
@@ -137,10 +141,10 @@ fn error_parts(e: &Error) -> (&'static str, String) {
 
 pub(crate) fn error(e: &Error) -> JsError {
     let (code, details) = error_parts(e);
-    JsError::new(&format!("{code}\t{details}\t{e}"))
+    JsError::new(&format!("{code}\t{details}"))
 }
 
-/// A warning as a JSON object: `code`, `message` (English) and the figures it carries.
+/// A warning as a JSON object: `code` and the figures it carries.
 pub(crate) fn warning_json(w: &Warning) -> String {
     let fields = match w {
         Warning::Reflection { ratio } => {
@@ -176,7 +180,7 @@ pub(crate) fn warning_json(w: &Warning) -> String {
         }
         _ => "\"code\":\"other\"".into(),
     };
-    format!("{{{fields},\"message\":{}}}", json_string(&w.to_string()))
+    format!("{{{fields}}}")
 }
 
 #[cfg(test)]
@@ -186,9 +190,9 @@ mod tests {
     #[test]
     fn json_escapes_and_numbers() {
         assert_eq!(json_string("a\"b\\c\n"), "\"a\\\"b\\\\c\\u000a\"");
-        assert_eq!(json_number(1e-9), "1e-9");
+        assert_eq!(json_number(1.0), "\"f64:3ff0000000000000\"");
         assert_eq!(json_number(f64::NAN), "null");
-        assert_eq!(json_number(17.0), "17.0");
+        assert_eq!(json_number(-2.5), "\"f64:c004000000000000\"");
     }
 
     #[test]
@@ -203,15 +207,20 @@ mod tests {
     }
 
     #[test]
-    fn warnings_carry_code_figures_and_text() {
+    fn warnings_carry_code_and_figures() {
         let w = warning_json(&Warning::DuplicatePoint {
             frame: Frame::A,
             first: 0,
             second: 4,
         });
-        assert!(w.starts_with(
-            "{\"code\":\"duplicate_point\",\"frame\":\"A\",\"first\":0,\"second\":4,"
-        ));
-        assert!(w.contains("points 1 and 5"));
+        assert_eq!(
+            w,
+            "{\"code\":\"duplicate_point\",\"frame\":\"A\",\"first\":0,\"second\":4}"
+        );
+        let r = warning_json(&Warning::LargeScale { ppm: 1.0 });
+        assert_eq!(
+            r,
+            "{\"code\":\"large_scale\",\"ppm\":\"f64:3ff0000000000000\"}"
+        );
     }
 }

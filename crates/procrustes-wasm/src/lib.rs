@@ -1,8 +1,8 @@
 //! wasm-bindgen adapter over [`procrustes`]: flat `Float64Array`s of x, y, z triples in, result
 //! objects with typed-array getters out. It converts types and errors and does nothing else.
 //!
-//! Errors are `JsError`s whose message is `code<TAB>details-json<TAB>English text`, so that the
-//! TypeScript facade can rebuild a typed error and the interface can translate it.
+//! Errors are `JsError`s whose message is `code<TAB>details-json`, so that the TypeScript facade
+//! can rebuild a typed error and write its text in the user's language.
 
 use wasm_bindgen::prelude::*;
 

@@ -34,9 +34,7 @@ impl Transform {
             && scale.is_finite()
             && rotation.iter().chain(translation).all(|x| x.is_finite());
         if !ok {
-            return Err(JsError::new(
-                "transform\t{}\ta transform needs a finite scale, 9 rotation and 3 translation numbers",
-            ));
+            return Err(JsError::new("transform\t{}"));
         }
         let r = procrustes::nalgebra::Matrix3::from_row_slice(rotation);
         Ok(Transform(Similarity::new(
@@ -249,7 +247,7 @@ impl FitResult {
             .as_slice()
             .to_vec()
     }
-    /// The warnings, as a JSON array of objects with `code`, `message` and their figures.
+    /// The warnings, as a JSON array of objects with `code` and their figures.
     #[wasm_bindgen(getter, js_name = warningsJson)]
     pub fn warnings_json(&self) -> String {
         let items: Vec<String> = self.0.warnings.iter().map(warning_json).collect();

@@ -49,15 +49,11 @@ pub(crate) fn leave_one_out(
 const MAX_DUPLICATES: usize = 5;
 
 /// Pairs of used points with identical coordinates in one frame.
-pub(crate) fn duplicates(
-    points: &[[f64; 3]],
-    frame: Frame,
-    used: impl Fn(usize) -> bool,
-) -> Vec<Warning> {
+pub(crate) fn duplicates(points: &[[f64; 3]], frame: Frame, used: &[bool]) -> Vec<Warning> {
     // Adding 0.0 maps −0.0 to +0.0 so that the total order puts equal points side by side.
     let key = |i: usize| points[i].map(|c| c + 0.0);
-    let mut idx: Vec<usize> = (0..points.len()).filter(|&i| used(i)).collect();
-    idx.sort_by(|&i, &j| {
+    let mut idx: Vec<usize> = (0..points.len()).filter(|&i| used[i]).collect();
+    idx.sort_unstable_by(|&i, &j| {
         let (p, q) = (key(i), key(j));
         (0..3)
             .map(|k| p[k].total_cmp(&q[k]))
@@ -89,7 +85,7 @@ mod tests {
             [-0.0, 0.0, 0.0],
             [1.0, 2.0, 3.0],
         ];
-        let all = duplicates(&p, Frame::B, |_| true);
+        let all = duplicates(&p, Frame::B, &[true; 5]);
         assert_eq!(
             all,
             vec![
@@ -105,7 +101,10 @@ mod tests {
                 },
             ]
         );
-        assert_eq!(duplicates(&p, Frame::B, |i| i != 4).len(), 1);
-        assert!(duplicates(&p[..3], Frame::A, |_| true).is_empty());
+        assert_eq!(
+            duplicates(&p, Frame::B, &[true, true, true, true, false]).len(),
+            1
+        );
+        assert!(duplicates(&p[..3], Frame::A, &[true; 3]).is_empty());
     }
 }

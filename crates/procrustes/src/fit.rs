@@ -160,8 +160,8 @@ pub fn fit(a: &[[f64; 3]], b: &[[f64; 3]], options: &FitOptions<'_>) -> Result<F
         warnings.push(Warning::LargeScale { ppm: t.scale_ppm() });
     }
     let leave_one_out = if n <= options.diagnostics_limit {
-        warnings.extend(duplicates(b, Frame::B, |i| in_fit[i]));
-        warnings.extend(duplicates(a, Frame::A, |i| in_fit[i]));
+        warnings.extend(duplicates(b, Frame::B, &in_fit));
+        warnings.extend(duplicates(a, Frame::A, &in_fit));
         Some(leave_one_out(a, b, weight, &m, model, &residuals))
     } else {
         warnings.push(Warning::DiagnosticsSkipped {

@@ -13,14 +13,21 @@ use crate::{Error, Frame, Warning};
 /// collinear points is about √ε ≈ 1.5·10⁻⁸ of the spread along the line.
 pub(crate) const COLLINEAR_RATIO: f64 = 1e-7;
 
+/// Three values, largest first (a network of compares; no sort machinery in the wasm).
+pub(crate) fn descending([a, b, c]: [f64; 3]) -> [f64; 3] {
+    let (a, b) = if a >= b { (a, b) } else { (b, a) };
+    let (b, c) = if b >= c { (b, c) } else { (c, b) };
+    let (a, b) = if a >= b { (a, b) } else { (b, a) };
+    [a, b, c]
+}
+
 /// Standard deviations of the used points along their three principal axes, largest first.
 fn principal_spreads(cov: &Matrix3<f64>, weight: f64) -> Result<[f64; 3], Error> {
     let eig = SymmetricEigen::try_new(cov / weight, f64::EPSILON, 200).ok_or(Error::Numerical {
         what: "eigen-decomposition of the point spread did not converge",
     })?;
-    let mut s = eig.eigenvalues.map(|l| l.max(0.0).sqrt());
-    s.as_mut_slice().sort_by(|x, y| y.total_cmp(x));
-    Ok([s[0], s[1], s[2]])
+    let e = eig.eigenvalues.map(|l| l.max(0.0).sqrt());
+    Ok(descending([e[0], e[1], e[2]]))
 }
 
 fn check_frame(
@@ -78,6 +85,20 @@ mod tests {
         let m = accumulate(pts, pts, None).unwrap();
         let mut w = Vec::new();
         (check(&m, &mut w), w)
+    }
+
+    #[test]
+    fn descending_orders_any_permutation() {
+        for p in [
+            [1.0, 2.0, 3.0],
+            [3.0, 1.0, 2.0],
+            [2.0, 3.0, 1.0],
+            [1.0, 3.0, 2.0],
+            [2.0, 1.0, 3.0],
+            [3.0, 2.0, 1.0],
+        ] {
+            assert_eq!(descending(p), [3.0, 2.0, 1.0]);
+        }
     }
 
     #[test]

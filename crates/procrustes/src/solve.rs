@@ -3,6 +3,7 @@
 
 use nalgebra::{Matrix3, Vector3, SVD};
 
+use crate::geometry::descending;
 use crate::moments::Moments;
 use crate::{Error, Model, Similarity};
 
@@ -57,12 +58,11 @@ pub(crate) fn solve(m: &Moments, model: Model) -> Result<Solution, Error> {
             what: "SVD failed its orthogonality or reconstruction check",
         });
     }
-    let mut order = [0usize, 1, 2];
-    order.sort_by(|&i, &j| sv[j].total_cmp(&sv[i]));
-    let [_, second, smallest] = order;
-    if sv[second] <= RANK_RATIO * sv[order[0]] {
+    let [largest, second, _] = descending([sv[0], sv[1], sv[2]]);
+    if second <= RANK_RATIO * largest {
         return Err(Error::IndeterminateRotation);
     }
+    let smallest = sv.imin();
     let mirrored = (u.determinant() * v_t.determinant()) < 0.0;
     let mut d = Vector3::repeat(1.0);
     if mirrored {

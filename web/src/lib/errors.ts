@@ -1,5 +1,6 @@
-// Typed errors. The wasm adapter's messages are `code<TAB>details-json<TAB>English text`; the
-// parser and the pairing raise the same shape, so the interface can translate every error.
+// Typed errors. The wasm adapter's messages are `code<TAB>details-json`, with floats as
+// "f64:<hex bits>"; the parser and the pairing raise the same shape, so the interface can
+// translate every error and the library can still give an English message.
 
 export type ErrorDetails = Record<string, string | number | null>;
 
@@ -16,27 +17,37 @@ export class ProcrustesError extends Error {
   }
 }
 
-/** Rebuilds a typed error from whatever the wasm threw. */
-export function fromWasm(e: unknown): ProcrustesError {
-  const text = e instanceof Error ? e.message : String(e);
-  const parts = text.split('\t');
-  if (parts.length >= 3) {
-    let details: ErrorDetails = {};
-    try {
-      details = JSON.parse(parts[1]) as ErrorDetails;
-    } catch {
-      // keep the text; the details are a convenience
+const F64 = /^f64:([0-9a-f]{16})$/;
+
+/** Restores the floats the wasm sent as bit patterns. */
+export function decodeDetails(raw: Record<string, unknown>): ErrorDetails {
+  const out: ErrorDetails = {};
+  const view = new DataView(new ArrayBuffer(8));
+  for (const [k, v] of Object.entries(raw)) {
+    const m = typeof v === 'string' ? F64.exec(v) : null;
+    if (m) {
+      view.setBigUint64(0, BigInt(`0x${m[1]}`));
+      out[k] = view.getFloat64(0);
+    } else {
+      out[k] = typeof v === 'number' || typeof v === 'string' ? v : null;
     }
-    return new ProcrustesError(parts[0], details, parts.slice(2).join('\t'));
   }
-  return new ProcrustesError('internal', {}, text);
+  return out;
 }
 
-/** Runs a wasm call and turns its failure into a ProcrustesError. */
-export function wasmCall<T>(f: () => T): T {
-  try {
-    return f();
-  } catch (e) {
-    throw fromWasm(e);
+/** Rebuilds a typed error from whatever the wasm threw; `english` writes its message. */
+export function fromWasm(e: unknown, english: (code: string, details: ErrorDetails) => string): ProcrustesError {
+  const text = e instanceof Error ? e.message : String(e);
+  const tab = text.indexOf('\t');
+  if (tab > 0) {
+    const code = text.slice(0, tab);
+    let details: ErrorDetails = {};
+    try {
+      details = decodeDetails(JSON.parse(text.slice(tab + 1)) as Record<string, unknown>);
+    } catch {
+      // a malformed detail still leaves the code
+    }
+    return new ProcrustesError(code, details, english(code, details));
   }
+  return new ProcrustesError('internal', { message: text }, english('internal', { message: text }));
 }

@@ -1,6 +1,7 @@
 // The solver facade: plain objects in and out, wasm objects freed at once.
 import * as wasm from '../../pkg/procrustes_wasm.js';
-import { wasmCall } from './errors';
+import { decodeDetails, fromWasm } from './errors';
+import { errorMessage, warningMessage } from './messages';
 import type {
   FitOptions,
   FitReport,
@@ -16,6 +17,22 @@ import { ensureWasm } from './wasm';
 export const DEFAULT_DIAGNOSTICS_LIMIT = 10_000;
 
 const triple = (a: ArrayLike<number>): [number, number, number] => [a[0], a[1], a[2]];
+
+/** Runs a wasm call and turns its failure into a ProcrustesError with an English message. */
+function wasmCall<T>(f: () => T): T {
+  try {
+    return f();
+  } catch (e) {
+    throw fromWasm(e, (code, details) => errorMessage(code, details));
+  }
+}
+
+function warnings(json: string): Warning[] {
+  return (JSON.parse(json) as { code: string }[]).map(({ code, ...rest }) => {
+    const figures = decodeDetails(rest);
+    return { ...figures, code, message: warningMessage(code, figures) };
+  });
+}
 
 function stats(s: wasm.Stats): Statistics {
   const out: Statistics = {
@@ -96,7 +113,7 @@ export function fit(a: Float64Array, b: Float64Array, options: FitOptions = {}):
         scalePpm: r.sigmaScalePpm,
       },
       covariance: Array.from(r.covariance),
-      warnings: JSON.parse(r.warningsJson) as Warning[],
+      warnings: warnings(r.warningsJson),
     };
     t.free();
     inv.free();
