@@ -225,6 +225,7 @@ export const en = {
   'error.bar_ends': 'line {line}: bar "{bar}" already has this end, on line {firstLine}',
   'error.bar_incomplete': 'line {line}: bar "{bar}" has only one end',
   'error.invalid_nominal_text': 'nominal length "{text}" is not a positive number',
+  'error.other': 'the solver reported an error it could not describe',
   'error.internal': 'unexpected error: {message}',
 
   'warning.reflection': 'The best unconstrained fit is a mirror image ({ratio}× smaller squared residuals): the frames may have opposite handedness, or a coordinate has the wrong sign. The result shown is the best proper rotation.',
