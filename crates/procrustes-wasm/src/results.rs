@@ -237,6 +237,16 @@ impl FitResult {
     pub fn sigma_scale_ppm(&self) -> f64 {
         self.0.uncertainty.scale_ppm.unwrap_or(f64::NAN)
     }
+    /// σ of R's elements, row by row.
+    #[wasm_bindgen(getter, js_name = sigmaRotationMatrix)]
+    pub fn sigma_rotation_matrix(&self) -> Vec<f64> {
+        self.0.uncertainty.rotation_matrix.as_flattened().to_vec()
+    }
+    /// σ of the quaternion's w, x, y, z.
+    #[wasm_bindgen(getter, js_name = sigmaQuaternion)]
+    pub fn sigma_quaternion(&self) -> Vec<f64> {
+        self.0.uncertainty.quaternion.to_vec()
+    }
     /// The parameter covariance, row by row, in the order Tx, Ty, Tz, ωx, ωy, ωz[, S].
     #[wasm_bindgen(getter)]
     pub fn covariance(&self) -> Vec<f64> {

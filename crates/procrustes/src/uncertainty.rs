@@ -21,7 +21,7 @@
 //! A's axes; the Cardan angles follow with `ε̇ = E⁻¹·ω`, where the columns of `E` are `x`,
 //! `Rx(εX)·y` and `Rx(εX)·Ry(εY)·z` (det E = cos εY, so they are undefined at gimbal lock).
 
-use nalgebra::{DMatrix, Matrix3};
+use nalgebra::{DMatrix, Matrix3, Vector3};
 
 use crate::moments::Moments;
 use crate::{Error, Model, Similarity};
@@ -40,6 +40,10 @@ pub struct Uncertainty {
     pub rotation_arcsec: [f64; 3],
     /// σ of the scale in ppm; `None` when the scale is not fitted.
     pub scale_ppm: Option<f64>,
+    /// σ of each element of R, row by row, from `dR = [dω]×·R`.
+    pub rotation_matrix: [[f64; 3]; 3],
+    /// σ of the quaternion's w, x, y, z, from `dq = ½·(0, dω) ⊗ q`.
+    pub quaternion: [f64; 4],
     /// Full covariance in the order Tx, Ty, Tz, ωx, ωy, ωz (radians) and, for the 7-parameter
     /// model, S.
     pub covariance: DMatrix<f64>,
@@ -96,7 +100,24 @@ pub(crate) fn uncertainty(
             [0, 1, 2].map(|k| sd(ce[(k, k)]) * ARCSEC_PER_RAD)
         })
     };
+    // Gradients of R's elements and of q's components with respect to ω, each as a row vector.
+    let var_of = |g: &Vector3<f64>| sd((g.transpose() * cov_rot * g)[(0, 0)]);
+    let axes: [Vector3<f64>; 3] = [Vector3::x(), Vector3::y(), Vector3::z()];
+    let d_r: Vec<Matrix3<f64>> = axes.iter().map(|e| e.cross_matrix() * r).collect();
+    let rotation_matrix =
+        [0, 1, 2].map(|i| [0, 1, 2].map(|j| var_of(&Vector3::from_fn(|k, _| d_r[k][(i, j)]))));
+    let q = t.quaternion();
+    let v = Vector3::new(q.x, q.y, q.z);
+    let d_v = (Matrix3::identity() * q.w - v.cross_matrix()) * 0.5;
+    let quaternion = [
+        var_of(&(-v * 0.5)),
+        var_of(&d_v.row(0).transpose()),
+        var_of(&d_v.row(1).transpose()),
+        var_of(&d_v.row(2).transpose()),
+    ];
     Ok(Uncertainty {
+        rotation_matrix,
+        quaternion,
         translation: [0, 1, 2].map(|k| sd(cov_t[(k, k)])),
         cardan_arcsec,
         rotation_arcsec: [0, 1, 2].map(|k| sd(cov_rot[(k, k)]) * ARCSEC_PER_RAD),

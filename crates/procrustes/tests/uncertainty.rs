@@ -106,6 +106,74 @@ fn closed_form_matches_a_numerical_jacobian_on_the_paper_data() {
     }
 }
 
+/// σ of R's elements and of the quaternion by a second route: numerical derivatives with respect
+/// to the Cardan angles, propagated with the Cardan covariance from the numerical Jacobian.
+#[test]
+fn rotation_matrix_and_quaternion_sigmas_match_a_cardan_propagation() {
+    use procrustes::rotation::Quaternion;
+    let g = common::load("wang2014");
+    let (a, b) = (common::points(&g["a"]), common::points(&g["b"]));
+    let f = fit(&a, &b, &FitOptions::default()).unwrap();
+    let e0 = f.transform.cardan_angles();
+    // The Cardan covariance (radians) from the ω block, ε̇ = E⁻¹·ω.
+    let cov_w = f
+        .uncertainty
+        .covariance
+        .fixed_view::<3, 3>(3, 3)
+        .into_owned();
+    let e_inv = {
+        let (sx, cx) = e0.x.to_radians().sin_cos();
+        let (sy, cy) = e0.y.to_radians().sin_cos();
+        procrustes::nalgebra::Matrix3::new(1.0, 0.0, sy, 0.0, cx, -sx * cy, 0.0, sx, cx * cy)
+            .try_inverse()
+            .unwrap()
+    };
+    let cov_e = e_inv * cov_w * e_inv.transpose();
+    let h = 1e-7_f64;
+    let at = |k: usize, d: f64| {
+        let mut e = e0;
+        match k {
+            0 => e.x += d.to_degrees(),
+            1 => e.y += d.to_degrees(),
+            _ => e.z += d.to_degrees(),
+        }
+        let r = e.to_matrix();
+        let q = Quaternion::from_matrix(&r);
+        (r, [q.w, q.x, q.y, q.z])
+    };
+    let grads: Vec<_> = (0..3)
+        .map(|k| {
+            let ((rp, qp), (rm, qm)) = (at(k, h), at(k, -h));
+            (
+                (rp - rm) / (2.0 * h),
+                [0, 1, 2, 3].map(|c| (qp[c] - qm[c]) / (2.0 * h)),
+            )
+        })
+        .collect();
+    let sd = |g: [f64; 3]| {
+        let g = Vector3::from(g);
+        (g.transpose() * cov_e * g)[(0, 0)].sqrt()
+    };
+    for i in 0..3 {
+        for j in 0..3 {
+            let want = sd([0, 1, 2].map(|k| grads[k].0[(i, j)]));
+            let got = f.uncertainty.rotation_matrix[i][j];
+            assert!(
+                (got - want).abs() <= 1e-6 * want + 1e-15,
+                "σR[{i}][{j}] {got} vs {want}"
+            );
+        }
+    }
+    for c in 0..4 {
+        let want = sd([0, 1, 2].map(|k| grads[k].1[c]));
+        let got = f.uncertainty.quaternion[c];
+        assert!(
+            (got - want).abs() <= 1e-6 * want + 1e-15,
+            "σq[{c}] {got} vs {want}"
+        );
+    }
+}
+
 #[test]
 fn paper_sigmas_are_plausible_for_a_tracker() {
     // 9 points spread over ~8 m with σ0 ≈ 20 µm: sub-arcsecond rotations, ppm-level scale.

@@ -108,8 +108,9 @@ export class App {
     const langSelect = h(
       'select',
       { id: 'lang', attrs: { 'data-testid': 'lang' }, on: { change: () => this.switchLang(langSelect.value as Lang) } },
-      h('option', { attrs: { value: 'en', lang: 'en' } }, 'English'),
-      h('option', { attrs: { value: 'zh', lang: 'zh-Hans' } }, '中文'),
+      // Each language named in itself, so these are not translated.
+      h('option', { attrs: { value: 'en', lang: 'en', 'data-raw': true } }, 'English'),
+      h('option', { attrs: { value: 'zh', lang: 'zh-Hans', 'data-raw': true } }, '中文'),
     );
     langSelect.value = getLang();
     const sessionInput = h('input', {

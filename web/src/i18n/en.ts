@@ -76,6 +76,7 @@ export const en = {
   'results.angleUnits': '° (σ in ″)',
   'results.cardanNote': 'Cardan angles in degrees, R = Rx(εX)·Ry(εY)·Rz(εZ); σ in arcseconds.',
   'results.rotation': 'Rotation matrix R',
+  'results.sigmaOf': 'σ (1σ):',
   'results.quaternion': 'Quaternion (w, x, y, z)',
   'results.axisAngle': 'Axis and angle',
   'results.homogeneous': '4×4 matrix (B → A)',

@@ -78,6 +78,7 @@ export const zh: Catalogue = {
   'results.angleUnits': '° (σ 单位为 ″)',
   'results.cardanNote': '卡尔丹角，单位为度，R = Rx(εX)·Ry(εY)·Rz(εZ)；σ 单位为角秒。',
   'results.rotation': '旋转矩阵 R',
+  'results.sigmaOf': '标准差 (1σ)：',
   'results.quaternion': '四元数 (w, x, y, z)',
   'results.axisAngle': '轴角 (旋转轴与转角)',
   'results.homogeneous': '4×4 齐次矩阵 (B → A)',

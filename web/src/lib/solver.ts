@@ -111,6 +111,8 @@ export function fit(a: Float64Array, b: Float64Array, options: FitOptions = {}):
         cardanArcsec: triple(r.sigmaCardanArcsec),
         rotationArcsec: triple(r.sigmaRotationArcsec),
         scalePpm: r.sigmaScalePpm,
+        rotationMatrix: Array.from(r.sigmaRotationMatrix),
+        quaternion: Array.from(r.sigmaQuaternion) as [number, number, number, number],
       },
       covariance: Array.from(r.covariance),
       warnings: warnings(r.warningsJson),

@@ -62,6 +62,10 @@ export interface Sigma {
   rotationArcsec: [number, number, number];
   /** NaN when the scale is not fitted. */
   scalePpm: number;
+  /** σ of R's elements, row by row. */
+  rotationMatrix: number[];
+  /** σ of the quaternion's w, x, y, z. */
+  quaternion: [number, number, number, number];
 }
 
 export interface FitReport {
