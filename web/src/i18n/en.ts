@@ -117,6 +117,7 @@ export const en = {
   'residuals.sortBy': 'Sort by {column}',
   'residuals.exportCsv': 'Download residuals (CSV)',
   'residuals.exportJson': 'Download result (JSON)',
+  'residuals.truncated': 'Showing the first {shown} of {count} rows (in the current order); the exports hold every point.',
   'residuals.excludedMark': 'excluded',
   'residuals.overTolerance': 'over tolerance',
 

@@ -119,6 +119,7 @@ export const zh: Catalogue = {
   'residuals.sortBy': '按 {column} 排序',
   'residuals.exportCsv': '下载残差 (CSV)',
   'residuals.exportJson': '下载结果 (JSON)',
+  'residuals.truncated': '仅显示前 {shown} 行（共 {count} 行，按当前排序）；导出文件包含全部点。',
   'residuals.excludedMark': '已剔除',
   'residuals.overTolerance': '超差',
 

@@ -18,6 +18,9 @@ const COLUMNS: { column: SortColumn; key: MessageKey; numeric: boolean }[] = [
 
 const collator = new Intl.Collator(undefined, { numeric: true });
 
+/** Rows drawn at most; the CSV and JSON exports always hold every point. */
+export const MAX_ROWS = 2000;
+
 /** Rows in the state's sort order; NaN sorts last either way. */
 export function sortRows(rows: ResidualRow[], column: SortColumn, descending: boolean): ResidualRow[] {
   const key = (r: ResidualRow) => (column === 'order' ? r.order : column === 'id' ? r.id : r[column]);
@@ -57,7 +60,8 @@ export function residualTable(state: AppState, rows: ResidualRow[], act: Residua
     ),
     h('th', { attrs: { scope: 'col' } }, t('residuals.inFit')),
   );
-  const body = sortRows(rows, column, descending).map((r) =>
+  const sorted = sortRows(rows, column, descending);
+  const body = sorted.slice(0, MAX_ROWS).map((r) =>
     h(
       'tr',
       {
@@ -88,6 +92,7 @@ export function residualTable(state: AppState, rows: ResidualRow[], act: Residua
       h('thead', {}, head),
       h('tbody', {}, body),
     ),
+    rows.length > MAX_ROWS ? h('p', { class: 'hint' }, t('residuals.truncated', { shown: MAX_ROWS, count: rows.length })) : null,
     h('div', { class: 'row no-print' },
       h('button', { attrs: { type: 'button', 'data-testid': 'export-csv' }, on: { click: act.exportCsv } }, t('residuals.exportCsv')),
       h('button', { attrs: { type: 'button', 'data-testid': 'export-json' }, on: { click: act.exportJson } }, t('residuals.exportJson')),
