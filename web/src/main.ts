@@ -2,6 +2,7 @@
 import './styles.css';
 import { App } from './app/app';
 import { startAudit } from './i18n/i18n';
+import { decodeShare } from './share';
 
 declare const __APP_VERSION__: string;
 
@@ -12,4 +13,13 @@ if (new URLSearchParams(location.search).get('audit') === 'i18n') {
 }
 
 const root = document.getElementById('app');
-if (root) new App(root, { store: localStorage, languages: navigator.languages ?? [navigator.language], version: __APP_VERSION__ });
+if (root) {
+  const app = new App(root, { store: localStorage, languages: navigator.languages ?? [navigator.language], version: __APP_VERSION__ });
+  // A share link's inputs replace the stored ones once; dropping the fragment then keeps a
+  // reload from undoing the user's later edits.
+  const shared = location.hash.length > 1 ? decodeShare(location.hash) : null;
+  if (shared) {
+    app.update(shared, true);
+    history.replaceState(null, '', location.pathname + location.search);
+  }
+}

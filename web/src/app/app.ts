@@ -17,8 +17,9 @@ import { options } from './render/options';
 import { others, type OthersView } from './render/others';
 import { residualTable } from './render/residuals';
 import { reportHeader } from './render/report';
-import { results } from './render/results';
+import { copyText, results } from './render/results';
 import { fromSession, loadFrom, saveTo, toSession, type Store } from './session';
+import { encodeShare } from '../share';
 import { emptyState, type AppState, type SortColumn } from './state';
 
 export const TOOL_NAME = 'procrustes-calculator';
@@ -49,11 +50,19 @@ export class App {
   private charts: ChartHandle[] = [];
   private moved: Outcome<MovedPoint[]> | null = null;
   private pending = 0;
+  /** This calculator's language; the catalogue's is page-wide, so it is set before each draw. */
+  private lang: Lang;
 
   constructor(private root: HTMLElement, private env: AppEnv) {
     const stored = env.store.getItem(LANG_KEY);
-    setLang(LANGS.includes(stored as Lang) ? (stored as Lang) : detectLang(env.languages));
+    this.lang = LANGS.includes(stored as Lang) ? (stored as Lang) : detectLang(env.languages);
+    setLang(this.lang);
     this.state = loadFrom(env.store) ?? env.initial?.() ?? exampleState();
+    // Several calculators may share a page in different languages: take this one's back before
+    // any of its handlers writes text.
+    for (const type of ['input', 'change', 'click', 'drop', 'keydown']) {
+      root.addEventListener(type, () => setLang(this.lang), { capture: true });
+    }
     this.render();
   }
 
@@ -73,6 +82,7 @@ export class App {
   }
 
   private render(): void {
+    setLang(this.lang);
     if (!this.env.embedded) {
       document.documentElement.lang = getLang() === 'zh' ? 'zh-Hans' : 'en';
       document.title = t('app.title');
@@ -130,6 +140,7 @@ export class App {
         button('toolbar.open', 'open-session', () => sessionInput.click()),
         sessionInput,
         button('toolbar.print', 'print', () => window.print()),
+        button('toolbar.share', 'share', () => this.share()),
         button('toolbar.clear', 'clear', () => this.clearAll()),
         h('label', { attrs: { for: 'lang' } }, t('app.language')),
         langSelect,
@@ -143,7 +154,7 @@ export class App {
   }
 
   private switchLang(lang: Lang): void {
-    setLang(lang);
+    this.lang = lang;
     try {
       this.env.store.setItem(LANG_KEY, lang);
     } catch {
@@ -184,6 +195,17 @@ export class App {
     }, () => this.note(t('toolbar.sessionError')));
   }
 
+  /** Copies a link to this page that restores the inputs, when they are small enough. */
+  private share(): void {
+    const fragment = encodeShare(this.state);
+    if (!fragment) {
+      this.note(t('toolbar.shareTooLong'));
+      return;
+    }
+    const link = `${location.href.split('#')[0]}#${fragment}`;
+    void copyText(link).then(() => this.note(t('toolbar.shareCopied')));
+  }
+
   private now(): Date {
     return this.env.now?.() ?? new Date();
   }
@@ -193,6 +215,7 @@ export class App {
   }
 
   private refresh(): void {
+    setLang(this.lang);
     const c = compute(this.state);
     this.panes[0].status(c.a);
     this.panes[1].status(c.b);
@@ -230,7 +253,7 @@ export class App {
     const col = (k: number) => Float64Array.from(solved.rows, (r) => [r.dx, r.dy, r.dz][k]);
     const chartData = { ids, dx: col(0), dy: col(1), dz: col(2) };
     const chart = errorChart(chartData, {
-      title: t('chart.title'),
+      title: h('span', {}, t('chart.title')),
       unit,
       tolerance: this.state.tolerance,
       decimals: this.state.decimals,

@@ -96,6 +96,11 @@ function external(ext: ExternalInput, a: ParsedList, pairing: Pairing, weights: 
   }
 }
 
+/**
+ * Fits the 7-parameter, rigid and (with `options.fixedScale`) fixed-scale models to the same
+ * common points and scores each external result (B's points carried into A by another tool)
+ * with the same statistics; `best` names the smallest value of each figure.
+ */
 export function compareMethods(a: ParsedList, b: ParsedList, pairing: Pairing, options: CompareOptions): Comparison {
   const ca = coordinates(a, pairing.pairs.map((p) => p.a));
   const cb = coordinates(b, pairing.pairs.map((p) => p.b));

@@ -30,6 +30,7 @@ export interface BarCheck {
   methods: BarMethod[];
 }
 
+/** Errors against nominal and their extremes; NaN lengths are skipped. */
 export function summarise(lengths: Float64Array, nominal: number): BarSummary {
   const errors = lengths.map((l) => l - nominal);
   const known = Array.from(errors).filter(Number.isFinite);
@@ -49,6 +50,11 @@ function externalLengths(bars: Bar[], ext: ExternalInput): Float64Array {
   });
 }
 
+/**
+ * The scale-bar check: each bar's length raw and after each method of `compareMethods(...).methods`
+ * against the nominal length (uncertainty may be NaN). External results give lengths only when
+ * they carried the bar ends under their IDs.
+ */
 export function checkBars(bars: Bar[], nominal: number, uncertainty: number, methods: MethodResult[], externals: ExternalInput[]): BarCheck {
   const ends = Float64Array.from(bars.flatMap((b) => [...b.end1, ...b.end2]));
   const raw = Float64Array.from(bars, (b) => distance(b.end1, b.end2));

@@ -15,7 +15,8 @@ export interface ChartData {
 }
 
 export interface ChartOptions {
-  title: string;
+  /** Drawn above the chart by us, not by uPlot, so user text stays marked as data. */
+  title: HTMLElement;
   unit: string;
   tolerance: number;
   decimals: number;
@@ -71,7 +72,6 @@ function build(data: ChartData, o: ChartOptions, target: HTMLElement, scale: num
     {
       width: 720 * scale,
       height: 300 * scale,
-      title: o.title,
       legend: { show: scale === 1 },
       cursor: { show: scale === 1, drag: { x: false, y: false } },
       scales: { x: { time: false, range: [0.5, n + 0.5] }, y: { range: [-o.range, o.range] } },
@@ -98,6 +98,7 @@ export function errorChart(data: ChartData, o: ChartOptions, testId = 'chart'): 
   const element = h(
     'figure',
     { class: 'chart', attrs: { 'data-testid': testId } },
+    h('div', { class: 'chart-title' }, o.title),
     screen,
     print,
     o.tolerance > 0 ? h('figcaption', {}, t('chart.tolerance', { value: `${fixed(o.tolerance, o.decimals)} ${o.unit}` })) : null,

@@ -69,7 +69,7 @@ export function comparisonView(state: AppState, c: Comparison, pairing: Pairing,
         const best = c.best[f].includes(i);
         return h('td', { class: best ? 'best' : '', attrs: { 'data-figure': f } },
           data(m.stats ? fixed(figure(m.stats, f) * factor, dec) : '—'),
-          best ? h('span', { class: 'star', attrs: { title: t('compare.best') } }, h('span', { attrs: { 'aria-hidden': 'true' } }, '★'), h('span', { class: 'visually-hidden' }, t('compare.best'))) : null,
+          best ? h('span', { class: 'star', attrs: { title: t('compare.best') } }, h('span', { attrs: { 'aria-hidden': 'true', 'data-raw': true } }, '★'), h('span', { class: 'visually-hidden' }, t('compare.best'))) : null,
         );
       }),
       h('td', {}, data(m.stats ? String(m.stats.count) : '—')),
@@ -86,7 +86,7 @@ export function comparisonView(state: AppState, c: Comparison, pairing: Pairing,
   });
   const range = chartRange(sets, state.tolerance);
   const charts = c.methods.map((m, i) =>
-    errorChart(sets[i], { title: m.kind === 'external' ? m.name : t(`method.${m.kind}`), unit, tolerance: state.tolerance, decimals: dec, range }, `compare-chart-${i}`),
+    errorChart(sets[i], { title: methodLabel(m), unit, tolerance: state.tolerance, decimals: dec, range }, `compare-chart-${i}`),
   );
   const element = h('div', { attrs: { 'data-testid': 'comparison' } },
     h('table', { attrs: { 'data-testid': 'compare-table' } }, h('caption', {}, t('compare.caption', { unit })), h('thead', {}, head), h('tbody', {}, rows)),

@@ -28,7 +28,7 @@ function copyButton(label: string, text: () => string, testId: string): HTMLElem
     attrs: { type: 'button', 'data-testid': testId },
     on: { click: () => void copyText(text()).then(() => note.replaceChildren(t('results.copied'))) },
   }, label);
-  return h('span', { class: 'copy' }, button, note);
+  return h('span', { class: 'copy no-print' }, button, note);
 }
 
 function matrixTable(values: number[], columns: number, decimals: number, label: string, testId: string): HTMLElement {

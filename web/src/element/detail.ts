@@ -1,0 +1,22 @@
+// The `result` event's detail: the fit report as plain data (arrays, not typed arrays) plus the
+// common points' IDs, a copy, so a listener cannot change what the calculator shows or exports.
+import type { Pairing } from '../lib/pairing';
+import type { FitReport } from '../lib/types';
+import type { Solved } from '../app/compute';
+
+type Plain<T> = { [K in keyof T]: T[K] extends Float64Array ? number[] : T[K] extends Float64Array | null ? number[] | null : T[K] };
+
+/** Lengths are in the input's unit; point i of every array is `ids[i]`. */
+export type ResultDetail = Plain<FitReport> & { ids: string[] };
+
+export function resultDetail(solved: Solved, pairing: Pairing): ResultDetail {
+  const r = solved.report;
+  return structuredClone({
+    ...r,
+    transformed: Array.from(r.transformed),
+    residuals: Array.from(r.residuals),
+    distances: Array.from(r.distances),
+    leaveOneOut: r.leaveOneOut && Array.from(r.leaveOneOut),
+    ids: pairing.pairs.map((p) => p.id),
+  });
+}

@@ -1,0 +1,41 @@
+// The public JS/TS API, for the browser and Node alike: the same parser, pairing and solver as the
+// calculator page. Coordinates are flat Float64Arrays of x, y, z triples; the solver works in
+// whatever length unit the input has.
+/** Parses a point list as pasted or exported (CSV, semicolon/tab/space separated, with or without
+ * IDs and header); throws ProcrustesError naming the line and column. */
+export { parsePoints } from './parse';
+
+/** Parses scale-bar ends: one point per end (bar1-a, bar1-b) or one row of six coordinates per bar. */
+export { parseBars } from './bars';
+
+/** Pairs two parsed lists by ID (both have IDs) or by row order, and the flat coordinates of
+ * chosen points: `coordinates(list, pairing.pairs.map((p) => p.a))`. */
+export { pairPoints, coordinates } from './pairing';
+
+/** The solver: `fit(a, b, { model, weights, diagnosticsLimit })` fits a = S·R·b + T; the others
+ * carry points through a transform, invert it, give all its forms, and score foreign results. */
+export { fit, applyTransform, invert, describeTransform, score, DEFAULT_DIAGNOSTICS_LIMIT } from './solver';
+
+/** Every failure the user can act on: `code` for programs, `details` with the figures, English `message`. */
+export { ProcrustesError } from './errors';
+
+/** Compares the fitted models and external results on the same common points. */
+export { compareMethods } from './compare';
+
+/** The scale-bar check of the paper's §4, for every method of a comparison. */
+export { checkBars } from './scale-bars';
+
+/** Data shapes of the solver: options, reports, statistics, transforms. */
+export type { FitOptions, FitReport, Model, ScoreReport, Sigma, Statistics, TransformParams, TransformReport, Warning } from './types';
+/** A parsed point list and its points. */
+export type { ParsedList, ParsedPoint, Separator } from './parse';
+/** The common points of two lists, and the points only one list has. */
+export type { Pairing } from './pairing';
+/** A scale bar's two ends, measured in B. */
+export type { Bar } from './bars';
+/** Data shapes of the method comparison. */
+export type { Comparison, CompareOptions, ExternalInput, Figure, MethodResult } from './compare';
+/** Data shapes of the scale-bar check. */
+export type { BarCheck, BarMethod, BarSummary } from './scale-bars';
+/** The figures of a ProcrustesError. */
+export type { ErrorDetails } from './errors';
