@@ -73,7 +73,7 @@ export const en = {
   'results.ex': 'εX',
   'results.ey': 'εY',
   'results.ez': 'εZ',
-  'results.angleUnits': '° (σ in ″)',
+  'results.angleUnits': '° / ″',
   'results.cardanNote': 'Cardan angles in degrees, R = Rx(εX)·Ry(εY)·Rz(εZ); σ in arcseconds.',
   'results.rotation': 'Rotation matrix R',
   'results.sigmaOf': 'σ (1σ):',

@@ -75,7 +75,7 @@ export const zh: Catalogue = {
   'results.ex': 'εX',
   'results.ey': 'εY',
   'results.ez': 'εZ',
-  'results.angleUnits': '° (σ 单位为 ″)',
+  'results.angleUnits': '° / ″',
   'results.cardanNote': '卡尔丹角，单位为度，R = Rx(εX)·Ry(εY)·Rz(εZ)；σ 单位为角秒。',
   'results.rotation': '旋转矩阵 R',
   'results.sigmaOf': '标准差 (1σ)：',
