@@ -77,7 +77,14 @@ const INT = `\\d{1,3}(?:${GROUP}\\d{3})+|\\d+`;
 const FRAC = `(?:\\d{3}${GROUP})+\\d{1,3}|\\d+`;
 const NUMBER = new RegExp(`^(${SIGN}?)(${INT})?(?:([.,])(${FRAC})?)?(?:[eE](${SIGN}?\\d+))?$`);
 
+// The common case, a plain ASCII number with a decimal point or none, goes straight to Number().
+const PLAIN = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
+
 function scan(text: string): { value: number; mark: string | undefined } | null {
+  if (PLAIN.test(text)) {
+    const value = Number(text);
+    return Number.isFinite(value) ? { value, mark: text.includes('.') ? '.' : undefined } : null;
+  }
   const m = NUMBER.exec(text);
   if (!m || (m[2] === undefined && m[4] === undefined)) return null; // a sign or mark alone
   const [, sign, int = '', mark, frac = '', exp = '0'] = m;
@@ -107,9 +114,11 @@ export class NumberReader {
   }
 
   read(text: string, line: number, column: number): number {
+    const r = scan(text);
+    if (r !== null && r.mark === undefined) return r.value;
+    if (r !== null && r.mark === this.first?.mark) return r.value;
     const where = `line ${line}, column ${column}`;
     if (text === '') throw new ProcrustesError('empty_field', { line, column }, `${where}: the coordinate is empty`);
-    const r = scan(text);
     if (r === null) {
       throw new ProcrustesError('not_a_number', { line, column, text }, `${where}: "${text}" is not a number`);
     }
@@ -186,13 +195,13 @@ export function readIds(rows: Row[], index: number): string[] | null {
   const seen = new Map<string, number>();
   rows.forEach(({ line }, i) => {
     const id = ids[i];
-    const where = `line ${line}, column ${column}`;
+    const where = () => `line ${line}, column ${column}`;
     if (id === '') {
       const idLine = rows[named].line;
       throw new ProcrustesError(
         'mixed_ids',
         { line, column, idLine },
-        `${where}: the ID is empty, but line ${idLine} has one`,
+        `${where()}: the ID is empty, but line ${idLine} has one`,
       );
     }
     const firstLine = seen.get(id);
@@ -200,7 +209,7 @@ export function readIds(rows: Row[], index: number): string[] | null {
       throw new ProcrustesError(
         'duplicate_id',
         { id, line, column, firstLine },
-        `${where}: ID "${id}" is already used on line ${firstLine}`,
+        `${where()}: ID "${id}" is already used on line ${firstLine}`,
       );
     }
     seen.set(id, line);
