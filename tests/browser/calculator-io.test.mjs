@@ -4,7 +4,7 @@ import assert from 'node:assert/strict';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { after, before, test } from 'node:test';
 import {
-  EXPECTED, SINGLE_URL, artifact, cell, confirmClick, download, eventually, figures, launch, newContext, openApp, paper,
+  EXPECTED, SINGLE_URL, artifact, cell, confirmClick, download, eventually, figures, launch, newContext, openApp, paper, stored,
 } from './helpers.mjs';
 
 let browser;
@@ -126,4 +126,33 @@ test('i. A saved session reopens after Clear with the example figures', async (t
   });
   assert.deepEqual([await page.getByTestId('name-a').inputValue(), await page.getByTestId('name-b').inputValue()], names);
   assert.equal(await page.getByTestId('compare-row').count(), 3);
+});
+
+test('k. The share link restores the inputs in a fresh browser, and a reload keeps later edits', async (t) => {
+  const context = await newContext(browser);
+  // Record what the page copies; file:// pages may not read the real clipboard back.
+  await context.addInitScript(() => {
+    Object.defineProperty(navigator, 'clipboard', { value: { writeText: async (s) => { window.__copied = s; } } });
+  });
+  const { page } = await openApp(t, browser, { context });
+  await page.getByTestId('name-b').fill('Station 7');
+  await page.getByTestId('tolerance').fill('30');
+  await page.getByTestId('share').click();
+  const link = await eventually(async () => {
+    const s = await page.evaluate(() => window.__copied);
+    assert.match(s ?? '', /#s1\./);
+    return s;
+  });
+  assert.ok(link.startsWith(SINGLE_URL.split('#')[0]));
+
+  const fresh = await openApp(t, browser, { query: link.slice(link.indexOf('#')) });
+  await eventually(async () => assert.equal(await fresh.page.getByTestId('name-b').inputValue(), 'Station 7'));
+  assert.equal(await fresh.page.getByTestId('tolerance').inputValue(), '30');
+  assert.deepEqual((await figures(fresh.page)).maxAbs, EXPECTED.maxAbs);
+  // The fragment is applied once, then dropped: a reload keeps what the user typed after it.
+  assert.equal(await fresh.page.evaluate(() => location.hash), '');
+  await fresh.page.getByTestId('name-b').fill('Station 8');
+  await stored(fresh.page, 'Station 8');
+  await fresh.page.reload();
+  await eventually(async () => assert.equal(await fresh.page.getByTestId('name-b').inputValue(), 'Station 8'));
 });
