@@ -119,6 +119,7 @@ export function compute(state: AppState): Computation {
     weights: pairing.pairs.map((p) => (excluded.has(p.id) ? 0 : 1)),
     fixedScale: model.ok && model.value.kind === 'fixed_scale' ? model.value.scale : undefined,
     externals: usable,
+    fitted: out.solved.value.report,
   });
   const comparison = out.comparison;
   if (state.bars.text.trim() !== '') {

@@ -123,11 +123,18 @@ export function resultJson(state: AppState, solved: Solved, pairing: Pairing, me
   return stringify(doc) + '\n';
 }
 
-/** A short, stable hash of the inputs (FNV-1a, 64 bits as hex), to match a report to its data. */
+/** A short, stable hash of the inputs, to match a report to its data: FNV-1a over the UTF-16
+ * code units in two 32-bit lanes with different primes, 12 hex digits. Cheap enough for every
+ * redraw of large lists. */
 export function inputHash(state: AppState): string {
   const text = JSON.stringify([state.a.text, state.b.text, state.inputUnit, state.model, state.fixedScale, state.fixedScaleUnit, [...state.excluded].sort()]);
-  let h = 0xcbf29ce484222325n;
-  const bytes = new TextEncoder().encode(text);
-  for (const b of bytes) h = BigInt.asUintN(64, (h ^ BigInt(b)) * 0x100000001b3n);
-  return h.toString(16).padStart(16, '0').slice(0, 12);
+  let h1 = 0x811c9dc5;
+  let h2 = 0x050c5d1f;
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    h1 = Math.imul(h1 ^ c, 0x01000193);
+    h2 = Math.imul(h2 ^ c, 0x5bd1e995);
+  }
+  const hex = (h: number) => (h >>> 0).toString(16).padStart(8, '0');
+  return (hex(h1) + hex(h2)).slice(0, 12);
 }

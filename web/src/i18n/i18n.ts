@@ -2,6 +2,7 @@
 // hands out when auditing, so a browser test can find text that bypassed the catalogue.
 import { en, type Catalogue, type MessageKey } from './en';
 import { zh } from './zh';
+import { fill } from '../lib/messages';
 
 export type Lang = 'en' | 'zh';
 export const LANGS: Lang[] = ['en', 'zh'];
@@ -37,9 +38,7 @@ export function startAudit(): Set<string> {
 /** The message for `key` in the current language, with `{name}` placeholders filled. */
 export function t(key: MessageKey, params?: Record<string, string | number>): string {
   const template = CATALOGUES[current][key] ?? en[key];
-  const text = params
-    ? template.replace(/\{(\w+)\}/g, (m, name: string) => (name in params ? String(params[name]) : m))
-    : template;
+  const text = params ? fill(template, params) : template;
   audit?.add(text);
   return text;
 }

@@ -5,7 +5,7 @@ import { ProcrustesError } from './errors';
 import { coordinates, type Pairing } from './pairing';
 import type { ParsedList } from './parse';
 import { fit, score } from './solver';
-import type { Model, Statistics, TransformParams } from './types';
+import type { FitReport, Model, Statistics, TransformParams } from './types';
 
 export interface ExternalInput {
   name: string;
@@ -54,6 +54,9 @@ export interface CompareOptions {
   /** A fixed scale factor, to add the fixed-scale model. */
   fixedScale?: number;
   externals: ExternalInput[];
+  /** A fit of one of these models already made on the same points and weights; used as it is
+   * rather than fitted again. */
+  fitted?: FitReport;
 }
 
 function failed(kind: MethodResult['kind'], name: string, n: number, error: unknown): MethodResult {
@@ -61,9 +64,12 @@ function failed(kind: MethodResult['kind'], name: string, n: number, error: unkn
   return { kind, name, stats: null, error, residuals: new Float64Array(n).fill(NaN), transform: null, missing: [] };
 }
 
-function fitted(model: Model, ca: Float64Array, cb: Float64Array, weights: number[]): MethodResult {
+const sameModel = (p: Model, q: Model) =>
+  p.kind === q.kind && (p.kind !== 'fixed_scale' || (q.kind === 'fixed_scale' && p.scale === q.scale));
+
+function fitted(model: Model, ca: Float64Array, cb: Float64Array, weights: number[], done?: FitReport): MethodResult {
   try {
-    const r = fit(ca, cb, { model, weights, diagnosticsLimit: 0 });
+    const r = done && sameModel(done.model, model) ? done : fit(ca, cb, { model, weights, diagnosticsLimit: 0 });
     return { kind: model.kind, name: '', stats: r.used, error: null, residuals: r.residuals, transform: r.transform, missing: [] };
   } catch (e) {
     return failed(model.kind, '', weights.length, e);
@@ -107,7 +113,7 @@ export function compareMethods(a: ParsedList, b: ParsedList, pairing: Pairing, o
   const models: Model[] = [{ kind: 'similarity' }, { kind: 'rigid' }];
   if (options.fixedScale !== undefined) models.push({ kind: 'fixed_scale', scale: options.fixedScale });
   const methods = [
-    ...models.map((m) => fitted(m, ca, cb, options.weights)),
+    ...models.map((m) => fitted(m, ca, cb, options.weights, options.fitted)),
     ...options.externals.map((e) => external(e, a, pairing, options.weights)),
   ];
   const best = Object.fromEntries(

@@ -6,7 +6,12 @@ import type { ErrorDetails } from './errors';
 /** Looks a key up and fills its `{name}` placeholders. */
 export type Lookup = (key: MessageKey, params: Record<string, string | number>) => string;
 
-const english: Lookup = (key, params) => en[key].replace(/\{(\w+)\}/g, (m, name: string) => (name in params ? String(params[name]) : m));
+/** Fills a template's `{name}` placeholders; unknown names stay as written. */
+export function fill(template: string, params: Record<string, string | number>): string {
+  return template.replace(/\{(\w+)\}/g, (m, name: string) => (name in params ? String(params[name]) : m));
+}
+
+const english: Lookup = (key, params) => fill(en[key], params);
 
 const POINT_FIELDS = ['point', 'first', 'second'];
 
