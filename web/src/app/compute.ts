@@ -62,7 +62,7 @@ export function modelOf(state: AppState): Outcome<Model> {
   if (state.fixedScale.trim() === '' || !Number.isFinite(v) || !(scale > 0)) {
     return {
       ok: false,
-      error: new ProcrustesError('invalid_scale_text', { text: state.fixedScale }, `fixed scale "${state.fixedScale}" is not a valid ${state.fixedScaleUnit}`),
+      error: new ProcrustesError('invalid_scale_text', { text: state.fixedScale }),
     };
   }
   return { ok: true, value: { kind: 'fixed_scale', scale } };
@@ -126,7 +126,7 @@ export function compute(state: AppState): Computation {
     out.bars = attempt(() => {
       const nominal = Number(state.bars.nominal.trim());
       if (state.bars.nominal.trim() === '' || !(nominal > 0) || !Number.isFinite(nominal)) {
-        throw new ProcrustesError('invalid_nominal_text', { text: state.bars.nominal }, `nominal length "${state.bars.nominal}" is not a positive number`);
+        throw new ProcrustesError('invalid_nominal_text', { text: state.bars.nominal });
       }
       const u = state.bars.uncertainty.trim() === '' ? NaN : Number(state.bars.uncertainty);
       return checkBars(parseBars(state.bars.text), nominal, u, comparison.methods, usable);

@@ -1,5 +1,8 @@
-// English catalogue: the reference. Every other catalogue must have exactly these keys.
-export const en = {
+// English catalogue of the interface: the reference. Every other catalogue must have exactly these
+// keys. It extends the library's catalogue of error and warning messages (lib/catalogue).
+import libEn from '../lib/catalogue/en.json';
+
+const ui = {
   'app.title': 'Common-point transform calculator',
   'app.subtitle': '7-parameter fit that carries a new station (B) into the reference frame (A): a = S·R·b + T',
   'app.offline': 'Runs entirely in this page; nothing is sent anywhere.',
@@ -189,56 +192,9 @@ export const en = {
   'example.frameB': 'Station B (paper Table 2)',
   'example.vendor': 'Tracker software (paper Table 3)',
 
-  'error.too_few_points': 'a fit needs at least 3 common points, but {found} were given',
-  'error.too_few_used_points': 'a fit needs at least 3 points in the fit, but only {used} are ticked',
-  'error.length_mismatch': 'frame A has {a} points and frame B has {b}',
-  'error.weight_count_mismatch': '{weights} weights were given for {points} common points',
-  'error.non_finite': 'point {point} in frame {frame}: the {axis} coordinate is not a finite number',
-  'error.invalid_weight': 'point {point}: weight {weight} is not allowed',
-  'error.all_weights_zero': 'every point is out of the fit',
-  'error.invalid_scale': 'fixed scale {scale} is not allowed; it must be a positive factor',
-  'error.invalid_scale_text': 'fixed scale "{text}" is not a number',
-  'error.coincident': 'all points in the fit coincide in frame {frame}; a rotation needs points spread in space',
-  'error.collinear': 'the {used} points in the fit lie on one line in frame {frame}, so the rotation about that line is undetermined; add a point off the line',
-  'error.indeterminate_rotation': 'the two point lists do not determine a rotation; check that they hold the same points',
-  'error.numerical': 'an internal numerical check failed ({what}); the result is withheld',
-  'error.invalid_nominal_length': 'nominal length {length} is not allowed; it must be positive',
-  'error.non_finite_bar_end': 'scale bar {bar}: an end coordinate is not a finite number',
-  'error.no_bars': 'no scale bar was given',
-  'error.no_points': 'no point was given',
-  'error.overflow': 'the coordinates are too large to square; rescale them',
-  'error.shape': 'the {what} array must hold {per} numbers per item',
-  'error.model': 'unknown model {model}',
-  'error.transform': 'a transform needs a finite scale, 9 rotation and 3 translation numbers',
-  'error.empty': 'there are no data rows',
-  'error.quote': 'line {line}, column {column}: a quoted field is never closed',
-  'error.empty_field': 'line {line}, column {column}: the coordinate is empty',
-  'error.not_a_number': 'line {line}, column {column}: "{text}" is not a number',
-  'error.decimal_comma': 'line {line}, column {column}: "{text}" has a decimal comma, which needs semicolons or tabs between the columns',
-  'error.mixed_decimal': 'line {line}, column {column}: "{text}" mixes decimal marks with line {firstLine}',
-  'error.columns': 'line {line}: {found} fields, but line {firstLine} has {expected}',
-  'error.too_few_columns': 'line {line}: {found} fields; a point needs x, y and z',
-  'error.too_many_columns': 'line {line}: {found} fields; more than 4 need a header naming the x, y and z columns',
-  'error.mixed_ids': 'line {line}, column {column}: the ID is empty, but line {idLine} has one',
-  'error.duplicate_id': 'line {line}, column {column}: ID "{id}" is already used on line {firstLine}',
-  'error.no_common_points': 'no point ID occurs in both lists ({countA} in A, {countB} in B; {ignoringCase} would match ignoring case)',
-  'error.bar_ids': 'line {line}: bar ends need IDs such as bar1-a and bar1-b, or one row per bar with six coordinates',
-  'error.bar_end_name': 'line {line}: "{id}" does not name a bar end; use names such as bar1-a and bar1-b',
-  'error.bar_ends': 'line {line}: bar "{bar}" already has this end, on line {firstLine}',
-  'error.bar_incomplete': 'line {line}: bar "{bar}" has only one end',
-  'error.invalid_nominal_text': 'nominal length "{text}" is not a positive number',
-  'error.other': 'the solver reported an error it could not describe',
-  'error.internal': 'unexpected error: {message}',
 
-  'warning.reflection': 'The best unconstrained fit is a mirror image ({ratio}× smaller squared residuals): the frames may have opposite handedness, or a coordinate has the wrong sign. The result shown is the best proper rotation.',
-  'warning.weak_geometry': 'The points are nearly collinear in frame {frame} (spread along the line {conditioning}× the spread off it): the rotation about that line is weakly determined.',
-  'warning.small_spread': 'In frame {frame} the coordinates are {ratio}× the points\' spread; few significant digits are left for the spread.',
-  'warning.gimbal_lock': 'εY is ±90° (gimbal lock): εX and εZ cannot be separated, so εX is shown as 0 and their σ are not given.',
-  'warning.large_scale': 'The scale differs from 1 by {ppm} ppm: check that both frames use the same length unit.',
-  'warning.duplicate_point': 'Points {first} and {second} have identical coordinates in frame {frame}; is a row repeated?',
-  'warning.diagnostics_skipped': 'Leave-one-out residuals were skipped: {points} points is over the limit of {limit}.',
-  'warning.other': 'Solver warning.',
 } as const;
 
+export const en = { ...libEn, ...ui };
 export type MessageKey = keyof typeof en;
 export type Catalogue = Record<MessageKey, string>;

@@ -52,33 +52,21 @@ const END = /^(.+)[-_.]([ab12])$/i;
 function barEnds(list: ParsedList): Bar[] {
   if (!list.hasIds) {
     const line = list.points[0].line;
-    throw new ProcrustesError(
-      'bar_ids',
-      { line },
-      `line ${line}: bar ends need IDs such as bar1-a and bar1-b (or give one row per bar with six coordinates)`,
-    );
+    throw new ProcrustesError('bar_ids', { line });
   }
   const bars = new Map<string, [ParsedPoint | null, ParsedPoint | null]>();
   for (const p of list.points) {
     const id = p.id as string;
     const m = END.exec(id);
     if (m === null) {
-      throw new ProcrustesError(
-        'bar_end_name',
-        { line: p.line, id },
-        `line ${p.line}: "${id}" does not name a bar end; use names such as bar1-a and bar1-b`,
-      );
+      throw new ProcrustesError('bar_end_name', { line: p.line, id });
     }
     const [, bar, suffix] = m;
     const end = /[a1]/i.test(suffix) ? 0 : 1;
     const ends = bars.get(bar) ?? [null, null];
     const taken = ends[end];
     if (taken !== null) {
-      throw new ProcrustesError(
-        'bar_ends',
-        { bar, end: end + 1, line: p.line, firstLine: taken.line },
-        `line ${p.line}: bar "${bar}" already has an end ${end + 1}, on line ${taken.line}`,
-      );
+      throw new ProcrustesError('bar_ends', { bar, end: end + 1, line: p.line, firstLine: taken.line });
     }
     ends[end] = p;
     bars.set(bar, ends);
@@ -86,7 +74,7 @@ function barEnds(list: ParsedList): Bar[] {
   return [...bars].map(([id, [end1, end2]]) => {
     if (end1 === null || end2 === null) {
       const line = (end1 ?? end2)!.line;
-      throw new ProcrustesError('bar_incomplete', { bar: id, line }, `line ${line}: bar "${id}" has only one end`);
+      throw new ProcrustesError('bar_incomplete', { bar: id, line });
     }
     const endIds: [string, string] = [end1.id as string, end2.id as string];
     return { id, end1: end1.xyz, end2: end2.xyz, lines: [end1.line, end2.line], endIds };

@@ -1,16 +1,18 @@
 // Typed errors. The wasm adapter's messages are `code<TAB>details-json`, with floats as
 // "f64:<hex bits>"; the parser and the pairing raise the same shape, so the interface can
 // translate every error and the library can still give an English message.
+import { errorMessage } from './messages';
 
 export type ErrorDetails = Record<string, string | number | null>;
 
-/** An error a user can act on: a code for translation, its figures, and English text. */
+/** An error a user can act on: a code for translation, its figures, and English text written
+ * from the library's catalogue. */
 export class ProcrustesError extends Error {
   readonly code: string;
   readonly details: ErrorDetails;
 
-  constructor(code: string, details: ErrorDetails, message: string) {
-    super(message);
+  constructor(code: string, details: ErrorDetails = {}) {
+    super(errorMessage(code, details));
     this.name = 'ProcrustesError';
     this.code = code;
     this.details = details;
@@ -35,8 +37,8 @@ export function decodeDetails(raw: Record<string, unknown>): ErrorDetails {
   return out;
 }
 
-/** Rebuilds a typed error from whatever the wasm threw; `english` writes its message. */
-export function fromWasm(e: unknown, english: (code: string, details: ErrorDetails) => string): ProcrustesError {
+/** Rebuilds a typed error from whatever the wasm threw. */
+export function fromWasm(e: unknown): ProcrustesError {
   const text = e instanceof Error ? e.message : String(e);
   const tab = text.indexOf('\t');
   if (tab > 0) {
@@ -47,7 +49,7 @@ export function fromWasm(e: unknown, english: (code: string, details: ErrorDetai
     } catch {
       // a malformed detail still leaves the code
     }
-    return new ProcrustesError(code, details, english(code, details));
+    return new ProcrustesError(code, details);
   }
-  return new ProcrustesError('internal', { message: text }, english('internal', { message: text }));
+  return new ProcrustesError('internal', { message: text });
 }

@@ -1,44 +1,66 @@
-// Message text for typed errors and solver warnings, from a catalogue. The library writes English
-// (ProcrustesError.message, Warning.message); the interface passes its current language.
-import { en, type MessageKey } from '../i18n/en';
+// Message text for typed errors and solver warnings, from the library's one catalogue
+// (catalogue/en.json, keyed by the codes Rust and TypeScript raise). The library writes English
+// (ProcrustesError.message, Warning.message); the interface passes its own lookup, whose
+// catalogues extend this one.
+import en from './catalogue/en.json';
 import type { ErrorDetails } from './errors';
 
-/** Looks a key up and fills its `{name}` placeholders. */
-export type Lookup = (key: MessageKey, params: Record<string, string | number>) => string;
+export type LibraryKey = keyof typeof en;
 
-/** Fills a template's `{name}` placeholders; unknown names stay as written. */
+/** Looks a key up and fills its placeholders. */
+export type Lookup = (key: LibraryKey, params: Record<string, string | number>) => string;
+
+const PLURAL = /\{(\w+), plural, one \{([^{}]*)\} other \{([^{}]*)\}\}/g;
+
+/**
+ * Fills a template: `{name}` takes the parameter, `{n, plural, one {# point} other {# points}}`
+ * picks by the English rule (1 is singular) with `#` the number. Unknown names stay as written.
+ */
 export function fill(template: string, params: Record<string, string | number>): string {
-  return template.replace(/\{(\w+)\}/g, (m, name: string) => (name in params ? String(params[name]) : m));
+  return template
+    .replace(PLURAL, (m, name: string, one: string, other: string) =>
+      name in params ? (Number(params[name]) === 1 ? one : other).replace(/#/g, String(params[name])) : m,
+    )
+    .replace(/\{(\w+)\}/g, (m, name: string) => (name in params ? String(params[name]) : m));
 }
 
 const english: Lookup = (key, params) => fill(en[key], params);
 
 const POINT_FIELDS = ['point', 'first', 'second'];
 
-export function hasKey(key: string): key is MessageKey {
+export function hasKey(key: string): key is LibraryKey {
   return key in en;
 }
 
+/** Longest user text repeated in a message; longer text is cut with an ellipsis. */
+export const QUOTE_LIMIT = 40;
+
+function quote(text: string): string {
+  return text.length > QUOTE_LIMIT ? `${text.slice(0, QUOTE_LIMIT)}…` : text;
+}
+
 function number(v: number): string {
+  if (!Number.isFinite(v)) return String(v);
   if (Number.isInteger(v) && Math.abs(v) < 1e6) return String(v);
   return Math.abs(v) >= 1e4 || Math.abs(v) < 1e-2 ? v.toPrecision(3) : v.toFixed(2);
 }
 
-/** Figures ready for a message: 0-based point indices become IDs (or 1-based numbers). */
+/** Figures ready for a message: 0-based point indices become IDs (or 1-based numbers), long
+ * texts are cut. */
 export function figures(details: ErrorDetails, ids: readonly string[] = []): Record<string, string | number> {
   const out: Record<string, string | number> = {};
   for (const [k, v] of Object.entries(details)) {
     if (POINT_FIELDS.includes(k) && typeof v === 'number') out[k] = ids[v] ?? String(v + 1);
     else if (k === 'bar' && typeof v === 'number') out[k] = v + 1;
     else if (typeof v === 'number') out[k] = number(v);
-    else out[k] = v === null ? '—' : v;
+    else out[k] = v === null ? '—' : quote(v);
   }
   return out;
 }
 
 export function errorMessage(code: string, details: ErrorDetails, ids: readonly string[] = [], lookup: Lookup = english): string {
   const key = `error.${code}`;
-  return hasKey(key) ? lookup(key, figures(details, ids)) : lookup('error.internal', { message: code });
+  return hasKey(key) ? lookup(key, figures(details, ids)) : lookup('error.internal', { message: quote(code) });
 }
 
 export function warningMessage(code: string, details: ErrorDetails, ids: readonly string[] = [], lookup: Lookup = english): string {

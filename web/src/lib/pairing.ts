@@ -33,12 +33,7 @@ function pairById(a: ParsedList, b: ParsedList): Pairing {
     // Usually the same names written differently; say so if the case is all that differs.
     const upperB = new Set(idsB.map((id) => id.toUpperCase()));
     const ignoringCase = idsA.filter((id) => upperB.has(id.toUpperCase())).length;
-    throw new ProcrustesError(
-      'no_common_points',
-      { countA: idsA.length, countB: idsB.length, ignoringCase },
-      `no point ID occurs in both lists` +
-        (ignoringCase > 0 ? ` (IDs are case-sensitive; ${ignoringCase} would match ignoring case)` : ''),
-    );
+    throw new ProcrustesError('no_common_points', { countA: idsA.length, countB: idsB.length, ignoringCase });
   }
   const paired = new Set(pairs.map((p) => p.b));
   return {

@@ -31,7 +31,7 @@ const DELIMITER = { comma: ',', semicolon: ';', tab: '\t' } as const;
 
 /** The error for text without data rows (a header alone is not data). */
 export function noData(): ProcrustesError {
-  return new ProcrustesError('empty', {}, 'there are no data rows');
+  return new ProcrustesError('empty', {});
 }
 
 /** Splits text into data rows and detects the separator. */
@@ -63,8 +63,7 @@ function splitDelimited(text: string, line: number, delimiter: string): string[]
   const fields = result.data[0] ?? [];
   if (result.errors.length > 0) {
     const column = fields.length;
-    const message = `line ${line}, column ${column}: a quoted field is not closed`;
-    throw new ProcrustesError('quote', { line, column }, message);
+    throw new ProcrustesError('quote', { line, column });
   }
   return fields;
 }
@@ -117,27 +116,17 @@ export class NumberReader {
     const r = scan(text);
     if (r !== null && r.mark === undefined) return r.value;
     if (r !== null && r.mark === this.first?.mark) return r.value;
-    const where = `line ${line}, column ${column}`;
-    if (text === '') throw new ProcrustesError('empty_field', { line, column }, `${where}: the coordinate is empty`);
+    if (text === '') throw new ProcrustesError('empty_field', { line, column });
     if (r === null) {
-      throw new ProcrustesError('not_a_number', { line, column, text }, `${where}: "${text}" is not a number`);
+      throw new ProcrustesError('not_a_number', { line, column, text });
     }
     if (r.mark === ',' && !this.commaAllowed) {
-      throw new ProcrustesError(
-        'decimal_comma',
-        { line, column, text },
-        `${where}: "${text}" has a decimal comma, which needs semicolons or tabs between the columns`,
-      );
+      throw new ProcrustesError('decimal_comma', { line, column, text });
     }
     if (r.mark !== undefined) {
       if (this.first === null) this.first = { mark: r.mark, line };
       else if (this.first.mark !== r.mark) {
-        const name = (mark: string) => (mark === ',' ? 'decimal comma' : 'decimal point');
-        throw new ProcrustesError(
-          'mixed_decimal',
-          { line, column, text, firstLine: this.first.line },
-          `${where}: "${text}" has a ${name(r.mark)}, but line ${this.first.line} has a ${name(this.first.mark)}`,
-        );
+        throw new ProcrustesError('mixed_decimal', { line, column, text, firstLine: this.first.line });
       }
     }
     return r.value;
@@ -176,11 +165,7 @@ export function checkColumns(rows: Row[]): number {
   const expected = first.fields.length;
   for (const { line, fields } of rows) {
     if (fields.length !== expected) {
-      throw new ProcrustesError(
-        'columns',
-        { line, expected, found: fields.length, firstLine: first.line },
-        `line ${line}: ${fields.length} fields, but line ${first.line} has ${expected}`,
-      );
+      throw new ProcrustesError('columns', { line, expected, found: fields.length, firstLine: first.line });
     }
   }
   return expected;
@@ -195,22 +180,13 @@ export function readIds(rows: Row[], index: number): string[] | null {
   const seen = new Map<string, number>();
   rows.forEach(({ line }, i) => {
     const id = ids[i];
-    const where = () => `line ${line}, column ${column}`;
     if (id === '') {
       const idLine = rows[named].line;
-      throw new ProcrustesError(
-        'mixed_ids',
-        { line, column, idLine },
-        `${where()}: the ID is empty, but line ${idLine} has one`,
-      );
+      throw new ProcrustesError('mixed_ids', { line, column, idLine });
     }
     const firstLine = seen.get(id);
     if (firstLine !== undefined) {
-      throw new ProcrustesError(
-        'duplicate_id',
-        { id, line, column, firstLine },
-        `${where()}: ID "${id}" is already used on line ${firstLine}`,
-      );
+      throw new ProcrustesError('duplicate_id', { id, line, column, firstLine });
     }
     seen.set(id, line);
   });
@@ -243,8 +219,7 @@ function layout(header: Row | null, data: Row[], numbers: NumberReader): { xyz: 
   const { line, fields } = header ?? data[0];
   const count = fields.length;
   if (count < 3) {
-    const message = `line ${line}: ${count} fields; x, y and z need 3`;
-    throw new ProcrustesError('too_few_columns', { line, found: count }, message);
+    throw new ProcrustesError('too_few_columns', { line, found: count });
   }
   const names = header?.fields ?? [];
   const xyz = ['x', 'y', 'z'].map((a) => names.findIndex((n) => AXIS.exec(n)?.[1].toLowerCase() === a));
@@ -254,11 +229,7 @@ function layout(header: Row | null, data: Row[], numbers: NumberReader): { xyz: 
   }
   if (count === 3) return { xyz: [0, 1, 2], id: null };
   if (count > 4) {
-    throw new ProcrustesError(
-      'too_many_columns',
-      { line, found: count },
-      `line ${line}: ${count} fields; more than 4 need a header naming the x, y and z columns`,
-    );
+    throw new ProcrustesError('too_many_columns', { line, found: count });
   }
   const byName = names.findIndex((n) => ID_NAME.test(n));
   const id = byName >= 0 ? byName : guessIdColumn(data, numbers);

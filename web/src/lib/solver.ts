@@ -1,7 +1,7 @@
 // The solver facade: plain objects in and out, wasm objects freed at once.
 import * as wasm from '../../pkg/procrustes_wasm.js';
 import { decodeDetails, fromWasm } from './errors';
-import { errorMessage, warningMessage } from './messages';
+import { warningMessage } from './messages';
 import type {
   FitOptions,
   FitReport,
@@ -23,7 +23,7 @@ function wasmCall<T>(f: () => T): T {
   try {
     return f();
   } catch (e) {
-    throw fromWasm(e, (code, details) => errorMessage(code, details));
+    throw fromWasm(e);
   }
 }
 
