@@ -53,7 +53,7 @@ describe('one point per bar end', () => {
     const e = fails('bar1-a 1 2 3\nbar1-b 4 5 6\n\nbar1-1 7 8 9');
     expect(e.code).toBe('bar_ends');
     expect(e.details).toEqual({ bar: 'bar1', end: 1, line: 4, firstLine: 1 });
-    expect(e.message).toBe('line 4: bar "bar1" already has an end 1, on line 1');
+    expect(e.message).toBe('line 4: bar "bar1" already has this end, on line 1');
     expect(fails('bar1-b 1 2 3\nbar1-B 4 5 6').details).toEqual({ bar: 'bar1', end: 2, line: 2, firstLine: 1 });
   });
 

@@ -123,7 +123,7 @@ describe('separators', () => {
     const e = fails('P1,1,2,3\nP2,"4,5,6');
     expect(e.code).toBe('quote');
     expect(e.details).toEqual({ line: 2, column: 2 });
-    expect(e.message).toBe('line 2, column 2: a quoted field is not closed');
+    expect(e.message).toBe('line 2, column 2: a quoted field is never closed');
   });
 });
 
@@ -150,13 +150,23 @@ describe('numbers', () => {
     expect(parsePoints('1.5,2.5,3.5')).toMatchObject({ decimalComma: false, points: [{ xyz: [1.5, 2.5, 3.5] }] });
   });
 
-  const malformed = ['1.2.3', '12a', 'NaN', 'Infinity', '1e400', '- 5', '0x10', '1,234.5'];
+  const malformed = ['1.2.3', '12a', 'NaN', 'Infinity', '- 5', '1e'];
   const badGroups = ['12 34', '1  234', '1 2345', '1.23 4', '1.234 5678'];
   it.each([...malformed, ...badGroups])('rejects %s', (text) => {
     const e = fails(`0\t${text}\t0`);
     expect(e.code).toBe('not_a_number');
     expect(e.details).toEqual({ line: 1, column: 2, text });
     expect(e.message).toBe(`line 1, column 2: "${text}" is not a number`);
+  });
+
+  it.each([
+    ['1e400', 'number_range', 'is out of range'],
+    ['0x10', 'hex_number', 'is not a decimal number'],
+    ['1,234.5', 'group_mark', 'has digit-group separators'],
+  ])('rejects %s with its own code', (text, code, says) => {
+    const e = fails(`0\t${text}\t0`);
+    expect(e).toMatchObject({ code, details: { line: 1, column: 2, text } });
+    expect(e.message.startsWith(`line 1, column 2: "${text}" ${says}`)).toBe(true);
   });
 
   it('rejects a decimal-comma list separated by spaces instead of misreading it', () => {
@@ -178,7 +188,7 @@ describe('numbers', () => {
     const e = fails('1,5;2;3\n4;5.5;6');
     expect(e.code).toBe('mixed_decimal');
     expect(e.details).toEqual({ line: 2, column: 2, text: '5.5', firstLine: 1 });
-    expect(e.message).toBe('line 2, column 2: "5.5" has a decimal point, but line 1 has a decimal comma');
+    expect(e.message).toBe('line 2, column 2: "5.5" mixes decimal marks with line 1');
   });
 });
 
@@ -316,5 +326,120 @@ describe('columns and IDs', () => {
     expect(e.details).toEqual({ line: 1, found: 5 });
     expect(e.message).toMatch(/^line 1: 5 fields/);
     expect(fails('a,b,c,d,e\n1,2,3,4,5').code).toBe('too_many_columns');
+  });
+});
+
+describe('the header rule', () => {
+  it('reports which line was taken as the header', () => {
+    expect(parsePoints('# station 2\nPt,X,Y,Z\nP1,1,2,3').headerLine).toBe(2);
+    expect(parsePoints('P1,1,2,3').headerLine).toBeNull();
+  });
+
+  it('does not take full-width digits for a header, and names them', () => {
+    const e = fails('１,２,３\n4,5,6');
+    expect(e).toMatchObject({ code: 'full_width', details: { line: 1, column: 1, text: '１' } });
+    expect(e.message).toContain('U+FF11 FULLWIDTH DIGIT ONE');
+  });
+
+  it('does not take a row of placeholders for a header', () => {
+    const e = fails('---,---,---\n4,5,6');
+    expect(e).toMatchObject({ code: 'missing_value', details: { line: 1, column: 1, text: '---' } });
+  });
+
+  it('does not take typos that start like numbers for names', () => {
+    expect(fails('P1,1x,2x,3x\nP2,4,5,6')).toMatchObject({ code: 'not_a_number', details: { line: 1, column: 2 } });
+  });
+
+  it('still takes names in any script for a header', () => {
+    expect(parsePoints('点号,东,北,高\nP1,1,2,3')).toMatchObject({ headerLine: 1, hasIds: true, points: [{ id: 'P1' }] });
+  });
+});
+
+describe('thousands separators in comma-separated lists', () => {
+  it('explains uneven rows caused by a thousands comma', () => {
+    const e = fails('3,260.8706,-433.71,-324.09\n952.0458,-1.5,12.75');
+    expect(e).toMatchObject({ code: 'thousands_separator', details: { line: 1, text: '3,260.8706' } });
+    expect(e.message).toMatch(/^line 1: "3,260\.8706" looks like a number with a thousands separator/);
+  });
+
+  it('finds the separator on the wider row after the first', () => {
+    expect(fails('P1,952.0458,-1.5,12.75\nP2,1,405.3,-2.5,3').details).toEqual({ line: 2, text: '1,405.3' });
+  });
+
+  it('explains five fields caused by a thousands comma', () => {
+    expect(fails('P1,3,260.8706,-433.71,-324.09')).toMatchObject({ code: 'thousands_separator', details: { line: 1, text: '3,260.8706' } });
+  });
+
+  it('notes the ambiguous reading when every row could be one', () => {
+    const list = parsePoints('3,260.8706,-433.71,-324.09\n2,179.175,-1.5,-310.9');
+    expect(list.points[0]).toMatchObject({ id: '3', xyz: [260.8706, -433.71, -324.09] });
+    expect(list.notes).toEqual([{ code: 'thousands_separator', details: { line: 1, text: '3,260.8706' } }]);
+  });
+
+  it('makes no note for ordinary IDs', () => {
+    expect(parsePoints('1,2.5,-433.71,-324.09\n2,17.1,-1.5,-310.9').notes).toEqual([]);
+    expect(parsePoints('P1;1;2;3').notes).toEqual([]);
+  });
+});
+
+describe('IDs', () => {
+  it('normalises IDs to NFC, so both spellings of Å are one ID', () => {
+    const list = parsePoints('\u00C51,1,2,3\nB,4,5,6');
+    expect(list.points[0].id).toBe('\u00C51');
+    expect(parsePoints('A\u030A1,1,2,3').points[0].id).toBe('\u00C51');
+    expect(fails('\u00C51,1,2,3\nA\u030A1,4,5,6')).toMatchObject({ code: 'duplicate_id', details: { line: 2, firstLine: 1 } });
+  });
+
+  it('notes an ID with an invisible character', () => {
+    const list = parsePoints('P1\u200B,1,2,3');
+    expect(list.notes).toEqual([{ code: 'id_invisible', details: { line: 1, id: 'P1\u200B', char: 'U+200B ZERO WIDTH SPACE' } }]);
+  });
+
+  it('detects the separator outside quoted IDs', () => {
+    expect(parsePoints('"P;1",1,2,3\n"P\t2",4,5,6')).toMatchObject({ separator: 'comma', points: [{ id: 'P;1' }, { id: 'P\t2' }] });
+  });
+});
+
+describe('messages that say enough and not too much', () => {
+  it('cuts a million-digit number in the message', () => {
+    const text = '9'.repeat(1_000_000);
+    const e = fails(`0,${text},0`);
+    expect(e.code).toBe('number_range');
+    expect(e.message.length).toBeLessThan(200);
+    expect(e.message).toContain(`"${'9'.repeat(40)}…"`);
+  });
+
+  it('does not cut a surrogate pair in half', () => {
+    const id = `${'x'.repeat(39)}😀tail`;
+    const e = fails(`${id},1,2,3\n${id},4,5,6`);
+    expect(e.message).toContain(`"${'x'.repeat(39)}…"`);
+    expect(e.message).not.toMatch(/[\uD800-\uDBFF](?![\uDC00-\uDFFF])/);
+  });
+
+  it('calls 1e309 out of range', () => {
+    expect(fails('1e309,0,0')).toMatchObject({ code: 'number_range', details: { line: 1, column: 1, text: '1e309' } });
+  });
+
+  it.each([
+    ['1\u200B5', 'U+200B ZERO WIDTH SPACE'],
+    ['1\u00005', 'U+0000 NULL'],
+    ['1\uFEFF5', 'U+FEFF ZERO WIDTH NO-BREAK SPACE (BOM)'],
+    ['\uFEFF15', 'U+FEFF ZERO WIDTH NO-BREAK SPACE (BOM)'],
+    ['15\u00AD', 'U+00AD SOFT HYPHEN'],
+    ['\u200E15', 'U+200E LEFT-TO-RIGHT MARK'],
+    ['1\uFFFD5', 'U+FFFD REPLACEMENT CHARACTER'],
+  ])('names the invisible character in %j', (text, char) => {
+    const e = fails(`0;${text};0`);
+    expect(e).toMatchObject({ code: 'invisible_char', details: { line: 1, column: 2, text, char } });
+    expect(e.message).toContain(`contains ${char}`);
+  });
+
+  it('refuses UTF-16 read as UTF-8 instead of reporting "1 fields"', () => {
+    const utf16 = Array.from('id,x,y,z\nP1,1,2,3\n', (c) => `${c}\0`).join('');
+    expect(fails(utf16)).toMatchObject({ code: 'nul_text', details: { line: 1 } });
+  });
+
+  it('refuses a PNG read as text', () => {
+    expect(fails('\uFFFDPNG\r\n\u001a\n\0\0\0\rIHDR')).toMatchObject({ code: 'binary_file', details: { format: 'PNG' } });
   });
 });

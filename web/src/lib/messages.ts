@@ -36,7 +36,11 @@ export function hasKey(key: string): key is LibraryKey {
 export const QUOTE_LIMIT = 40;
 
 function quote(text: string): string {
-  return text.length > QUOTE_LIMIT ? `${text.slice(0, QUOTE_LIMIT)}…` : text;
+  if (text.length <= QUOTE_LIMIT) return text;
+  // Never cut between the two halves of a surrogate pair (an emoji, a rare CJK character).
+  const high = text.charCodeAt(QUOTE_LIMIT - 1);
+  const cut = high >= 0xd800 && high <= 0xdbff ? QUOTE_LIMIT - 1 : QUOTE_LIMIT;
+  return `${text.slice(0, cut)}…`;
 }
 
 function number(v: number): string {

@@ -2,7 +2,11 @@
 // ranges, PDF tables. Every error names the physical line (1-based, blank and comment lines
 // counted) and, where it applies, the 1-based field number.
 import Papa from 'papaparse';
-import { ProcrustesError } from './errors';
+import { checkText } from './decode';
+import { ProcrustesError, type ErrorDetails } from './errors';
+import { describeChar, fieldError, INVISIBLE, scan, trimSpace } from './number';
+
+export { parseNumber } from './number';
 
 export type Separator = 'comma' | 'semicolon' | 'tab' | 'space';
 
@@ -12,13 +16,27 @@ export interface ParsedPoint {
   line: number;
 }
 
+/** An observation that does not stop the parse; its message is the catalogue's `warning.<code>`. */
+export interface ParseNote {
+  code: string;
+  details: ErrorDetails;
+}
+
 export interface ParsedList {
   points: ParsedPoint[];
   hasIds: boolean;
   /** The detected header row's fields, or null. */
   header: string[] | null;
+  /** The physical line (1-based) taken as the header, or null. */
+  headerLine: number | null;
   separator: Separator;
   decimalComma: boolean;
+  /**
+   * Readings that may not be what was meant, for the status line: `thousands_separator` (the
+   * ID and x columns may be one number such as `3,260.8706`), `id_invisible` (an ID holds an
+   * invisible character, so it pairs only with one that holds it too).
+   */
+  notes: ParseNote[];
 }
 
 /** A data line (not blank, not a comment) split into trimmed fields. */
@@ -36,6 +54,7 @@ export function noData(): ProcrustesError {
 
 /** Splits text into data rows and detects the separator. */
 export function tokenise(text: string): { rows: Row[]; separator: Separator } {
+  checkText(text);
   const lines = text
     .replace(/^\uFEFF/, '')
     .split(/\r\n|\r|\n/)
@@ -44,12 +63,14 @@ export function tokenise(text: string): { rows: Row[]; separator: Separator } {
   const separator = detectSeparator(lines.map(({ t }) => t.trim()));
   const rows = lines.map(({ t, line }) => {
     const raw = separator === 'space' ? t.trim().split(/[ \t]+/) : splitDelimited(t, line, DELIMITER[separator]);
-    return { line, fields: raw.map((f) => f.trim()) };
+    return { line, fields: raw.map(trimSpace) };
   });
   return { rows, separator };
 }
 
-function detectSeparator(lines: string[]): Separator {
+function detectSeparator(all: string[]): Separator {
+  // Quoted fields may hold any separator: `"P;1",1,2,3` is comma-separated.
+  const lines = all.map((t) => (t.includes('"') ? t.replace(/"(?:[^"]|"")*"?/g, '""') : t));
   if (lines.some((t) => t.includes('\t'))) return 'tab';
   if (lines.some((t) => t.includes(';'))) return 'semicolon';
   if (lines.some((t) => t.split(',').length >= 3)) return 'comma';
@@ -68,32 +89,6 @@ function splitDelimited(text: string, line: number, delimiter: string): string[]
   return fields;
 }
 
-// Digit groups as PDFs print them (`3 260.870 6`): single spaces between digits only, three
-// digits to a group away from the decimal mark, so `5 2` (a misread decimal-comma list) fails.
-const GROUP = '[ \\u00A0\\u2009\\u202F]';
-const SIGN = '[+\\-\\u2212]';
-const INT = `\\d{1,3}(?:${GROUP}\\d{3})+|\\d+`;
-const FRAC = `(?:\\d{3}${GROUP})+\\d{1,3}|\\d+`;
-const NUMBER = new RegExp(`^(${SIGN}?)(${INT})?(?:([.,])(${FRAC})?)?(?:[eE](${SIGN}?\\d+))?$`);
-
-// The common case, a plain ASCII number with a decimal point or none, goes straight to Number().
-const PLAIN = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
-
-function scan(text: string): { value: number; mark: string | undefined } | null {
-  if (PLAIN.test(text)) {
-    const value = Number(text);
-    return Number.isFinite(value) ? { value, mark: text.includes('.') ? '.' : undefined } : null;
-  }
-  const m = NUMBER.exec(text);
-  if (!m || (m[2] === undefined && m[4] === undefined)) return null; // a sign or mark alone
-  const [, sign, int = '', mark, frac = '', exp = '0'] = m;
-  const digits = (s: string) => s.replace(/\D/g, '');
-  const minus = sign === '' || sign === '+' ? '' : '-';
-  // A plain literal of the same digits, so Number() rounds exactly as for the JSON figures.
-  const value = Number(`${minus}${digits(int)}.${digits(frac)}e${exp.replace('\u2212', '-')}`);
-  return Number.isFinite(value) ? { value, mark } : null;
-}
-
 /** Reads the numbers of one list: decimal commas only with semicolons or tabs, and one decimal mark throughout. */
 export class NumberReader {
   private readonly commaAllowed: boolean;
@@ -109,17 +104,16 @@ export class NumberReader {
 
   isNumber(text: string): boolean {
     const r = scan(text);
-    return r !== null && (r.mark !== ',' || this.commaAllowed);
+    return r !== null && Number.isFinite(r.value) && (r.mark !== ',' || this.commaAllowed);
   }
 
   read(text: string, line: number, column: number): number {
     const r = scan(text);
-    if (r !== null && r.mark === undefined) return r.value;
-    if (r !== null && r.mark === this.first?.mark) return r.value;
+    const finite = r !== null && Number.isFinite(r.value);
+    if (finite && r.mark === undefined) return r.value;
+    if (finite && r.mark === this.first?.mark) return r.value;
     if (text === '') throw new ProcrustesError('empty_field', { line, column });
-    if (r === null) {
-      throw new ProcrustesError('not_a_number', { line, column, text });
-    }
+    if (r === null || !finite) throw fieldError(text, line, column);
     if (r.mark === ',' && !this.commaAllowed) {
       throw new ProcrustesError('decimal_comma', { line, column, text });
     }
@@ -133,10 +127,14 @@ export class NumberReader {
   }
 }
 
+// A column name has a letter and does not start like a number: `X [mm]`, `点号`, `Pt`, but not
+// `2x` (a typo in data), `１` (full-width digits) or `---` (a placeholder).
+const NAME = /^(?![\p{Nd}+\-\u2212.,])(?=.*\p{L})/u;
+
 /**
  * Splits off the first row if it is a header: at least three of its fields (all, if it has
- * fewer) are words rather than numbers. With the space separator, unit tokens such as
- * `[mm]` are joined to the name before them.
+ * fewer) are names, that is contain a letter and do not start with a digit, sign or mark.
+ * With the space separator, unit tokens such as `[mm]` are joined to the name before them.
  */
 export function splitHeader(
   rows: Row[],
@@ -144,8 +142,8 @@ export function splitHeader(
   numbers: NumberReader,
 ): { header: Row | null; data: Row[] } {
   const [first, ...rest] = rows;
-  const words = first.fields.filter((f) => f !== '' && !numbers.isNumber(f)).length;
-  if (words < Math.min(3, first.fields.length)) return { header: null, data: rows };
+  const names = first.fields.filter((f) => NAME.test(f) && !numbers.isNumber(f)).length;
+  if (names < Math.min(3, first.fields.length)) return { header: null, data: rows };
   const fields = separator === 'space' ? joinUnits(first.fields) : first.fields;
   return { header: { line: first.line, fields }, data: rest };
 }
@@ -160,20 +158,41 @@ function joinUnits(fields: string[]): string[] {
 }
 
 /** Checks that every row has as many fields as the first; returns that count. */
-export function checkColumns(rows: Row[]): number {
+export function checkColumns(rows: Row[], separator?: Separator): number {
   const first = rows[0];
   const expected = first.fields.length;
-  for (const { line, fields } of rows) {
+  for (const row of rows) {
+    const { line, fields } = row;
     if (fields.length !== expected) {
-      throw new ProcrustesError('columns', { line, expected, found: fields.length, firstLine: first.line });
+      const details = { line, expected, found: fields.length, firstLine: first.line };
+      // In a comma-separated file `3,260.8706` is two fields: the usual cause of uneven rows.
+      const wider = fields.length > expected ? row : first;
+      const text = separator === 'comma' ? groupedNumber(wider.fields) : null;
+      if (text !== null) throw new ProcrustesError('thousands_separator', { line: wider.line, text });
+      throw new ProcrustesError('columns', details);
     }
   }
   return expected;
 }
 
-/** The trimmed IDs in one column, or null when the column is empty throughout. */
+const GROUP_HEAD = /^[+\-\u2212]?\d{1,3}$/;
+const GROUP_TAIL = /^\d{3}(?:\.\d*)?$/;
+
+/** `3,260.8706` if two neighbouring fields read as one number split at a thousands comma. */
+function groupedNumber(fields: string[], from = 0): string | null {
+  for (let i = from; i + 1 < fields.length; i++) {
+    if (!GROUP_HEAD.test(fields[i]) || !GROUP_TAIL.test(fields[i + 1])) continue;
+    let j = i + 1;
+    while (!fields[j].includes('.') && j + 1 < fields.length && GROUP_TAIL.test(fields[j + 1])) j++;
+    return fields.slice(i, j + 1).join(',');
+  }
+  return null;
+}
+
+/** The trimmed IDs in one column, in Unicode NFC (so `Å` typed either way is one ID), or null
+ * when the column is empty throughout. */
 export function readIds(rows: Row[], index: number): string[] | null {
-  const ids = rows.map((r) => r.fields[index]);
+  const ids = rows.map((r) => r.fields[index].normalize('NFC'));
   const named = ids.findIndex((id) => id !== '');
   if (named < 0) return null;
   const column = index + 1;
@@ -200,22 +219,40 @@ export function parsePoints(text: string): ParsedList {
   const numbers = new NumberReader(separator);
   const { header, data } = splitHeader(rows, separator, numbers);
   if (data.length === 0) throw noData();
-  checkColumns(header ? [header, ...data] : data);
-  const { xyz, id } = layout(header, data, numbers);
+  checkColumns(header ? [header, ...data] : data, separator);
+  const { xyz, id } = layout(header, data, numbers, separator);
   const ids = id === null ? null : readIds(data, id);
   const points = data.map(({ line, fields }, i): ParsedPoint => {
     const [x, y, z] = xyz.map((c) => numbers.read(fields[c], line, c + 1));
     return { id: ids?.[i] ?? null, xyz: [x, y, z], line };
   });
-  const decimalComma = numbers.decimalComma;
-  return { points, hasIds: ids !== null, header: header?.fields ?? null, separator, decimalComma };
+  const notes: ParseNote[] = [];
+  if (header === null && separator === 'comma' && id === 0 && xyz[0] === 1) {
+    // `3,260.8706,-433.71,-324.09` reads as ID 3 and x = 260.8706: say so when every row could.
+    const text = data.every((r) => groupedNumber(r.fields.slice(0, 2)) !== null) ? groupedNumber(data[0].fields) : null;
+    if (text !== null) notes.push({ code: 'thousands_separator', details: { line: data[0].line, text } });
+  }
+  const hidden = points.find((p) => p.id !== null && INVISIBLE.test(p.id));
+  if (hidden) {
+    const char = describeChar((INVISIBLE.exec(hidden.id as string) as RegExpExecArray)[0]);
+    notes.push({ code: 'id_invisible', details: { line: hidden.line, id: hidden.id, char } });
+  }
+  return {
+    points,
+    hasIds: ids !== null,
+    header: header?.fields ?? null,
+    headerLine: header?.line ?? null,
+    separator,
+    decimalComma: numbers.decimalComma,
+    notes,
+  };
 }
 
 const AXIS = /^([xyz])(?![a-z0-9])/i;
 const ID_NAME = /^(?:id|point|pt|name|label|n[or](?![a-z])|点)/i;
 
 /** Which fields hold x, y, z and the ID (0-based). */
-function layout(header: Row | null, data: Row[], numbers: NumberReader): { xyz: number[]; id: number | null } {
+function layout(header: Row | null, data: Row[], numbers: NumberReader, separator: Separator): { xyz: number[]; id: number | null } {
   const { line, fields } = header ?? data[0];
   const count = fields.length;
   if (count < 3) {
@@ -229,6 +266,8 @@ function layout(header: Row | null, data: Row[], numbers: NumberReader): { xyz: 
   }
   if (count === 3) return { xyz: [0, 1, 2], id: null };
   if (count > 4) {
+    const text = separator === 'comma' ? groupedNumber(fields) : null;
+    if (text !== null) throw new ProcrustesError('thousands_separator', { line, text });
     throw new ProcrustesError('too_many_columns', { line, found: count });
   }
   const byName = names.findIndex((n) => ID_NAME.test(n));
