@@ -2,6 +2,7 @@
 // ranges, PDF tables. Every error names the physical line (1-based, blank and comment lines
 // counted) and, where it applies, the 1-based field number.
 import Papa from 'papaparse';
+import { unneutralise } from './csv';
 import { checkText } from './decode';
 import { ProcrustesError, type ErrorDetails } from './errors';
 import { describeChar, fieldError, INVISIBLE, scan, trimSpace } from './number';
@@ -189,10 +190,10 @@ function groupedNumber(fields: string[], from = 0): string | null {
   return null;
 }
 
-/** The trimmed IDs in one column, in Unicode NFC (so `Å` typed either way is one ID), or null
- * when the column is empty throughout. */
+/** The trimmed IDs in one column, in Unicode NFC (so `Å` typed either way is one ID) and without
+ * the apostrophe csvCell puts before `=`, `+`, `-`, `@`; null when the column is empty throughout. */
 export function readIds(rows: Row[], index: number): string[] | null {
-  const ids = rows.map((r) => r.fields[index].normalize('NFC'));
+  const ids = rows.map((r) => unneutralise(r.fields[index]).normalize('NFC'));
   const named = ids.findIndex((id) => id !== '');
   if (named < 0) return null;
   const column = index + 1;
