@@ -2,7 +2,8 @@
 import './styles.css';
 import { App } from './app/app';
 import { startAudit } from './i18n/i18n';
-import { decodeShare } from './share';
+import { guardedStorage } from './state/persistence';
+import { isShareFragment } from './state/share';
 
 declare const __APP_VERSION__: string;
 
@@ -14,12 +15,15 @@ if (new URLSearchParams(location.search).get('audit') === 'i18n') {
 
 const root = document.getElementById('app');
 if (root) {
-  const app = new App(root, { store: localStorage, languages: navigator.languages ?? [navigator.language], version: __APP_VERSION__ });
-  // A share link's inputs replace the stored ones once; dropping the fragment then keeps a
-  // reload from undoing the user's later edits.
-  const shared = location.hash.length > 1 ? decodeShare(location.hash) : null;
-  if (shared) {
-    app.update(shared, true);
-    history.replaceState(null, '', location.pathname + location.search);
-  }
+  // A share link is opened once, beside any stored work; dropping the fragment then keeps a
+  // reload from opening it again over the user's later edits.
+  const link = isShareFragment(location.hash) ? location.hash : undefined;
+  if (location.hash.length > 1 && link) history.replaceState(null, '', location.pathname + location.search);
+  new App(root, {
+    // Reading the property itself throws in a sandboxed frame; guardedStorage survives that.
+    storage: { local: guardedStorage(() => window.localStorage), session: guardedStorage(() => window.sessionStorage) },
+    languages: navigator.languages ?? [navigator.language],
+    version: __APP_VERSION__,
+    link,
+  });
 }

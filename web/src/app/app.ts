@@ -1,32 +1,29 @@
-// Wires state, computation and rendering. Text panes are rendered once and keep the caret; every
-// change recomputes and redraws the result sections below them.
-import { parsePoints } from '../lib/parse';
-import { coordinateDecimals, unitSlug } from '../lib/units';
-import { detectLang, getLang, LANGS, setLang, t, type Lang } from '../i18n/i18n';
-import type { Pairing } from '../lib/pairing';
-import { attempt, compute, transformOthers, type Computation, type MovedPoint, type Outcome, type Solved } from './compute';
-import { clear, download, h } from './dom';
+// The calculator's controller: one state object, one update path, one engine, one translator.
+// Every change (typing, a click, a file, a link, another tab) goes through update() or replace();
+// the state is saved through the guarded Persistence, the engine recomputes what changed, and the
+// sections redraw what depends on it.
+import { createEngine, type Result } from '../engine/pipeline';
+import { detectLang, isLang, langTag, translator, type Lang, type T } from '../i18n/i18n';
+import { decodeFile } from '../lib/decode';
+import { inputHash } from './exports';
 import { exampleState } from './example';
-import { inputHash, othersCsv, residualCsv, resultJson } from './exports';
-import { errorText } from './messages';
-import { barsView, type BarsView } from './render/bars';
-import { errorChart, chartRange, type ChartHandle } from './render/chart';
-import { comparisonView, externalEditors } from './render/compare';
-import { pane, type PaneHandle } from './render/inputs';
-import { options } from './render/options';
-import { others, type OthersView } from './render/others';
-import { residualTable } from './render/residuals';
-import { reportHeader } from './render/report';
-import { copyText, results } from './render/results';
-import { fromSession, loadFrom, saveTo, toSession, type Store } from './session';
-import { encodeShare } from '../share';
-import { emptyState, type AppState, type SortColumn } from './state';
+import { pageSections } from './layout';
+import { commands, type Commands } from './commands';
+import { sortBy, toggle } from './reducers';
+import { Sections, type Actions, type Notice } from './view';
+import { Persistence, type StorageLike } from '../state/persistence';
+import { decodeShare } from '../state/share';
+import type { Failure } from '../state/outcome';
+import type { AppState } from '../state/state';
+import { clear } from './dom';
 
 export const TOOL_NAME = 'procrustes-calculator';
 
 export interface AppEnv {
-  /** Where the state and the language persist. */
-  store: Store;
+  /** Browser storages for the full page; omitted for embedded calculators, which keep their
+   * state in memory by design. */
+  storage?: { local: StorageLike | null; session: StorageLike | null };
+  /** Preferred languages, most preferred first (navigator.languages, or a lang attribute). */
   languages: readonly string[];
   version: string;
   now?: () => Date;
@@ -34,282 +31,263 @@ export interface AppEnv {
   embedded?: boolean;
   /** The state to start from when the store holds none; the paper's example otherwise. */
   initial?: () => AppState;
-  /** Called after every computation with the fit, or null when there is none. */
-  onResult?: (solved: Solved | null, pairing: Pairing | null) => void;
+  /** Something about the initial state to show at once (e.g. an element attribute refused). */
+  initialNotice?: Failure | null;
+  /** A share-link fragment to open over whatever is stored. */
+  link?: string;
+  /** Called after every computation. */
+  onResult?: (result: Result) => void;
 }
 
-const LANG_KEY = 'procrustes-calculator/lang';
+/** Total text above which a recomputation first shows a busy note, so the page never looks dead. */
+const BUSY_CHARS = 2_000_000;
 
 export class App {
   private state: AppState;
-  private panes: PaneHandle[] = [];
-  private othersView: OthersView | null = null;
-  private barsView: BarsView | null = null;
-  private compareHost = h('div', { class: 'compare-host' });
-  private resultHost = h('div', { class: 'result-host' });
-  private charts: ChartHandle[] = [];
-  private moved: Outcome<MovedPoint[]> | null = null;
-  private pending = 0;
-  /** This calculator's language; the catalogue's is page-wide, so it is set before each draw. */
+  private revision = 0;
+  private readonly engine = createEngine();
+  private result: Result;
+  private readonly persistence: Persistence;
   private lang: Lang;
+  private t: T;
+  private notices: Notice[] = [];
+  private note = '';
+  private sections: Sections;
+  private readonly act: Actions;
+  private readonly commands: Commands;
+  private frame = 0;
+  private saveTimer: ReturnType<typeof setTimeout> | null = null;
+  private busy = false;
 
-  constructor(private root: HTMLElement, private env: AppEnv) {
-    const stored = env.store.getItem(LANG_KEY);
-    this.lang = LANGS.includes(stored as Lang) ? (stored as Lang) : detectLang(env.languages);
-    setLang(this.lang);
-    this.state = loadFrom(env.store) ?? env.initial?.() ?? exampleState();
-    // Several calculators may share a page in different languages: take this one's back before
-    // any of its handlers writes text.
-    for (const type of ['input', 'change', 'click', 'drop', 'keydown']) {
-      root.addEventListener(type, () => setLang(this.lang), { capture: true });
-    }
+  constructor(
+    private root: HTMLElement,
+    private env: AppEnv,
+  ) {
+    this.persistence = new Persistence({ local: env.storage?.local ?? null, session: env.storage?.session ?? null, memoryOnly: !env.storage, now: env.now });
+    const stored = this.persistence.language();
+    this.lang = isLang(stored) ? stored : detectLang(env.languages);
+    this.t = translator(this.lang);
+    const loaded = this.persistence.load();
+    if (loaded.notice) this.notices.push(loaded.notice.kind === 'restored-detached' ? { kind: 'persist', status: this.persistence.status } : loaded.notice);
+    this.state = loaded.state ?? env.initial?.() ?? exampleState(this.t);
+    if (env.initialNotice) this.notices.push({ kind: 'state-error', error: env.initialNotice });
+    if (env.link) this.openLink(env.link, loaded.state);
+    this.act = this.actions();
+    this.commands = commands({
+      t: () => this.t,
+      state: () => this.state,
+      result: () => this.result,
+      meta: () => this.meta(),
+      now: () => this.now(),
+      note: (text) => this.setNote(text),
+      notice: (n) => this.addNotice(n),
+      replace: (s) => this.replace(s),
+    });
+    this.result = this.engine(this.state);
+    this.sections = new Sections(root, pageSections());
     this.render();
+    if (!env.embedded && env.storage?.local) {
+      addEventListener('storage', (e) => this.otherTab(e.key));
+      addEventListener('pagehide', () => this.flush());
+    }
   }
 
-  /** Applies a change, saves it, and redraws the results (coalesced per frame). */
-  update(patch: Partial<AppState>, full = false): void {
-    Object.assign(this.state, patch);
-    saveTo(this.env.store, this.state);
-    if (full) {
-      this.render();
+  /** Shows a share link's state; stored work stays untouched (this tab detaches from it). */
+  openLink(fragment: string, stored: AppState | null = null): void {
+    const r = decodeShare(fragment);
+    if (!r.ok) {
+      this.addNotice({ kind: 'link-error', error: r.error });
       return;
     }
-    if (this.pending) return;
-    this.pending = requestAnimationFrame(() => {
-      this.pending = 0;
-      this.refresh();
-    });
+    this.persistence.openLink(r.value, stored);
+    if (this.persistence.status.kind === 'detached') this.addNotice({ kind: 'persist', status: this.persistence.status });
+    this.state = r.value;
+    this.revision++;
+    if (this.sections) this.schedule();
   }
 
-  private render(): void {
-    setLang(this.lang);
-    if (!this.env.embedded) {
-      document.documentElement.lang = getLang() === 'zh' ? 'zh-Hans' : 'en';
-      document.title = t('app.title');
+  /** Applies a user edit: saved, recomputed and redrawn (coalesced per frame). */
+  update(patch: Partial<AppState>): void {
+    this.state = { ...this.state, ...patch };
+    this.changed();
+  }
+
+  /** Replaces the whole state; the text controls are rebuilt with the new texts. */
+  replace(state: AppState): void {
+    this.state = state;
+    this.revision++;
+    this.changed();
+  }
+
+  private changed(): void {
+    this.queueSave();
+    this.schedule();
+  }
+
+  private actions(): Actions {
+    return {
+      update: (p) => this.update(p),
+      replace: (s) => this.replace(s),
+      frame: (i, p) => this.update({ frames: this.state.frames.map((f, k) => (k === i ? { ...f, ...p } : f)) }),
+      toggle: (id, inFit) => this.update(toggle(this.state, id, inFit)),
+      sort: (column) => this.update(sortBy(this.state, column)),
+      openPoints: (file, target, label) => {
+        file.arrayBuffer().then(
+          (buf) => {
+            try {
+              target(decodeFile(new Uint8Array(buf)));
+              this.revision++;
+              this.schedule();
+            } catch (e) {
+              const err = e as { code?: string; details?: Record<string, string | number | null> };
+              if (typeof err.code !== 'string') throw e;
+              this.addNotice({ kind: 'file-error', error: { code: err.code, details: err.details ?? {} }, file: file.name, target: label });
+            }
+          },
+          () => this.addNotice({ kind: 'file-error', error: { code: 'file_unreadable', details: {} }, file: file.name, target: label }),
+        );
+      },
+      switchLang: (lang) => this.switchLang(lang),
+      loadExample: () => this.commands.loadExample(),
+      clear: () => this.commands.clear(),
+      saveSession: () => this.commands.saveSession(),
+      openSession: (file) => this.commands.openSession(file),
+      share: () => this.commands.share(),
+      print: () => window.print(),
+      returnToMain: () => {
+        const main = this.persistence.returnToMain();
+        this.dropNotices((n) => n.kind === 'persist');
+        this.replace(main ?? this.env.initial?.() ?? exampleState(this.t));
+      },
+      makeMain: () => {
+        if (!window.confirm(this.t('notice.confirmMakeMain'))) return;
+        this.persistence.makeMain(this.state);
+        this.dropNotices((n) => n.kind === 'persist');
+        this.schedule();
+      },
+      dismiss: (n) => {
+        this.dropNotices((m) => m === n);
+        this.schedule();
+      },
+      download: (kind) => this.commands.download(kind),
+    };
+  }
+
+  private otherTab(key: string | null): void {
+    const adopted = this.persistence.otherTabSaved(key, this.state);
+    if (adopted) {
+      this.addNotice({ kind: 'adopted' });
+      this.state = adopted;
+      this.revision++;
+    } else if (this.persistence.status.kind === 'detached') {
+      this.dropNotices((n) => n.kind === 'persist' || n.kind === 'adopted');
+      this.addNotice({ kind: 'persist', status: this.persistence.status });
     }
-    this.root.lang = getLang() === 'zh' ? 'zh-Hans' : 'en';
-    clear(this.root);
-    this.panes = [
-      pane('a', this.state.a, (p) => this.update({ a: { ...this.state.a, ...p } })),
-      pane('b', this.state.b, (p) => this.update({ b: { ...this.state.b, ...p } })),
-    ];
-    this.othersView = others(this.state, (text) => this.update({ otherPoints: text }), () => this.downloadOthers());
-    this.barsView = barsView(this.state, (p) => this.update({ bars: { ...this.state.bars, ...p } }));
-    this.root.append(
-      this.header(),
-      h('main', {},
-        h('div', { class: 'panes' }, this.panes.map((p) => p.element)),
-        options(this.state, (p) => this.update(p)),
-        this.resultHost,
-        h('section', { class: 'comparison', attrs: { 'aria-labelledby': 'compare-title' } },
-          h('h2', { id: 'compare-title' }, t('compare.title')),
-          h('div', { class: 'no-print' }, externalEditors(this.state, { set: (externals) => this.update({ externals }) })),
-          this.compareHost,
-        ),
-        this.barsView.element,
-        this.othersView.element,
-      ),
-      h('footer', {}, h('p', {}, t('app.offline')), h('p', {}, t('app.method')), h('p', {}, t('app.version', { version: this.env.version }))),
-    );
-    this.refresh();
+    this.schedule();
   }
 
-  private header(): HTMLElement {
-    const langSelect = h(
-      'select',
-      { id: 'lang', attrs: { 'data-testid': 'lang' }, on: { change: () => this.switchLang(langSelect.value as Lang) } },
-      // Each language named in itself, so these are not translated.
-      h('option', { attrs: { value: 'en', lang: 'en', 'data-raw': true } }, 'English'),
-      h('option', { attrs: { value: 'zh', lang: 'zh-Hans', 'data-raw': true } }, '中文'),
-    );
-    langSelect.value = getLang();
-    const sessionInput = h('input', {
-      class: 'visually-hidden',
-      attrs: { type: 'file', accept: '.json,application/json', tabindex: -1, 'aria-hidden': 'true' },
-      on: { change: () => this.openSession(sessionInput) },
-    });
-    const button = (key: Parameters<typeof t>[0], testId: string, onClick: () => void) =>
-      h('button', { attrs: { type: 'button', 'data-testid': testId }, on: { click: onClick } }, t(key));
-    return h(
-      'header',
-      {},
-      h('div', { class: 'title' }, h('h1', {}, t('app.title')), h('p', { class: 'subtitle' }, t('app.subtitle'))),
-      h('div', { class: 'toolbar no-print', attrs: { role: 'toolbar', 'aria-label': t('app.title') } },
-        button('toolbar.example', 'load-example', () => this.loadExample()),
-        button('toolbar.save', 'save-session', () => this.saveSession()),
-        button('toolbar.open', 'open-session', () => sessionInput.click()),
-        sessionInput,
-        button('toolbar.print', 'print', () => window.print()),
-        button('toolbar.share', 'share', () => this.share()),
-        button('toolbar.clear', 'clear', () => this.clearAll()),
-        h('label', { attrs: { for: 'lang' } }, t('app.language')),
-        langSelect,
-      ),
-      h('p', { class: 'toolbar-note', attrs: { 'aria-live': 'polite', 'data-testid': 'toolbar-note' } }),
-    );
+  private queueSave(): void {
+    if (this.saveTimer !== null) clearTimeout(this.saveTimer);
+    this.saveTimer = setTimeout(() => this.flush(), 200);
   }
 
-  private note(text: string): void {
-    this.root.querySelector('[data-testid="toolbar-note"]')?.replaceChildren(text);
+  /** Saves now (also when the page is hidden, so a closed tab keeps its last keystrokes). */
+  private flush(): void {
+    if (this.saveTimer === null) return;
+    clearTimeout(this.saveTimer);
+    this.saveTimer = null;
+    const before = this.persistence.status;
+    const status = this.persistence.save(this.state);
+    if (status.kind !== before.kind || status.kind === 'failed') {
+      this.dropNotices((n) => n.kind === 'persist' || (n.kind === 'stale' && status.kind === 'saved'));
+      if (status.kind !== 'saved') this.addNotice({ kind: 'persist', status });
+      this.schedule();
+    }
+  }
+
+  private addNotice(n: Notice): void {
+    this.notices = [...this.notices.filter((m) => m.kind !== n.kind || n.kind === 'file-error'), n];
+    if (this.sections) this.schedule();
+  }
+
+  private dropNotices(drop: (n: Notice) => boolean): void {
+    this.notices = this.notices.filter((n) => !drop(n));
+  }
+
+  private setNote(text: string): void {
+    this.note = text;
+    this.schedule();
   }
 
   private switchLang(lang: Lang): void {
     this.lang = lang;
-    try {
-      this.env.store.setItem(LANG_KEY, lang);
-    } catch {
-      // not remembered; still switched
-    }
+    this.t = translator(lang);
+    this.persistence.setLanguage(lang);
+    this.revision++;
     this.render();
   }
 
-  private loadExample(): void {
-    const hasOwn = this.state.a.text.trim() || this.state.b.text.trim();
-    if (hasOwn && !window.confirm(t('toolbar.confirmExample'))) return;
-    this.state = exampleState();
-    this.update({}, true);
+  private schedule(): void {
+    if (this.frame) return;
+    this.frame = requestAnimationFrame(() => {
+      this.frame = 0;
+      this.draw();
+    });
   }
 
-  private clearAll(): void {
-    if (!window.confirm(t('toolbar.confirmClear'))) return;
-    this.state = emptyState();
-    this.update({}, true);
+  private render(): void {
+    if (!this.env.embedded) {
+      document.documentElement.lang = langTag(this.lang);
+      document.title = this.t('app.title');
+    }
+    this.root.lang = langTag(this.lang);
+    this.sections.destroy();
+    clear(this.root);
+    this.draw();
   }
 
-  private saveSession(): void {
-    download(`session-${this.stamp()}.json`, toSession(this.state, this.now()), 'application/json');
+  private textSize(): number {
+    const s = this.state;
+    return s.frames.reduce((n, f) => n + f.text.length, 0) + s.otherPoints.length + s.externals.reduce((n, e) => n + e.text.length, 0);
   }
 
-  private openSession(input: HTMLInputElement): void {
-    const file = input.files?.[0];
-    input.value = '';
-    if (!file) return;
-    file.text().then((text) => {
-      const s = fromSession(text);
-      if (!s) {
-        this.note(t('toolbar.sessionError'));
-        return;
-      }
-      this.state = s;
-      this.update({}, true);
-    }, () => this.note(t('toolbar.sessionError')));
-  }
-
-  /** Copies a link to this page that restores the inputs, when they are small enough. */
-  private share(): void {
-    const fragment = encodeShare(this.state);
-    if (!fragment) {
-      this.note(t('toolbar.shareTooLong'));
+  private draw(): void {
+    // Large inputs: show that work is under way before the page thread is busy with it.
+    if (!this.busy && this.textSize() > BUSY_CHARS) {
+      this.busy = true;
+      this.notices = [...this.notices, { kind: 'busy' }];
+      this.paint();
+      setTimeout(() => this.draw(), 30);
       return;
     }
-    const link = `${location.href.split('#')[0]}#${fragment}`;
-    void copyText(link).then(() => this.note(t('toolbar.shareCopied')));
+    this.result = this.engine(this.state);
+    if (this.busy) {
+      this.busy = false;
+      this.dropNotices((n) => n.kind === 'busy');
+    }
+    this.paint();
+    this.env.onResult?.(this.result);
+  }
+
+  private paint(): void {
+    this.sections.draw({
+      state: this.state,
+      result: this.result,
+      t: this.t,
+      lang: this.lang,
+      act: this.act,
+      revision: this.revision,
+      notices: this.notices,
+      note: this.note,
+      meta: () => this.meta(),
+    });
+  }
+
+  private meta() {
+    return { version: this.env.version, created: this.now().toISOString(), inputHash: inputHash(this.state) };
   }
 
   private now(): Date {
     return this.env.now?.() ?? new Date();
-  }
-
-  private stamp(): string {
-    return this.now().toISOString().slice(0, 19).replace(/[:T]/g, '-');
-  }
-
-  private refresh(): void {
-    setLang(this.lang);
-    const c = compute(this.state);
-    this.panes[0].status(c.a);
-    this.panes[1].status(c.b);
-    this.charts.forEach((ch) => ch.destroy());
-    this.charts = [];
-    clear(this.resultHost);
-    clear(this.compareHost);
-    this.moved = this.transformOtherPoints(c);
-    this.othersView?.show(this.moved);
-    this.barsView?.show(c.bars);
-    this.env.onResult?.(c.solved?.ok ? c.solved.value : null, c.pairing?.ok ? c.pairing.value : null);
-    if (!c.pairing) {
-      this.resultHost.append(h('p', { class: 'hint' }, t('results.none')));
-      return;
-    }
-    if (!c.pairing.ok) {
-      this.resultHost.append(h('p', { class: 'error', attrs: { role: 'alert' } }, errorText(c.pairing.error)));
-      return;
-    }
-    const pairing = c.pairing.value;
-    const ids = pairing.pairs.map((p) => p.id);
-    this.resultHost.append(
-      h('p', { class: 'pairing', attrs: { 'data-testid': 'pairing' } },
-        h('span', {}, t(pairing.byId ? 'pairing.byId' : 'pairing.byOrder', { count: pairing.pairs.length })),
-        pairing.onlyA.length ? h('span', {}, t('pairing.onlyA', { ids: pairing.onlyA.join(', ') })) : null,
-        pairing.onlyB.length ? h('span', {}, t('pairing.onlyB', { ids: pairing.onlyB.map((p) => p.id).join(', ') })) : null,
-      ),
-    );
-    if (!c.solved?.ok) {
-      if (c.solved) this.resultHost.append(h('p', { class: 'error', attrs: { role: 'alert', 'data-testid': 'fit-error' } }, t('results.error', { message: errorText(c.solved.error, ids) })));
-      return;
-    }
-    const solved = c.solved.value;
-    const unit = t(`units.${unitSlug(this.state.residualUnit)}`);
-    const col = (k: number) => Float64Array.from(solved.rows, (r) => [r.dx, r.dy, r.dz][k]);
-    const chartData = { ids, dx: col(0), dy: col(1), dz: col(2) };
-    const chart = errorChart(chartData, {
-      title: h('span', {}, t('chart.title')),
-      unit,
-      tolerance: this.state.tolerance,
-      decimals: this.state.decimals,
-      range: chartRange([chartData], this.state.tolerance),
-    });
-    this.charts.push(chart);
-    const meta = this.meta();
-    this.resultHost.prepend(reportHeader(this.state, { date: new Date(meta.created), version: meta.version, hash: meta.inputHash }, t(`method.${solved.report.model.kind}`)));
-    this.resultHost.append(
-      results(this.state, solved, pairing),
-      residualTable(this.state, solved.rows, {
-        sort: (column) => this.sortBy(column),
-        toggle: (id, inFit) => this.toggle(id, inFit),
-        exportCsv: () => download(`residuals-${this.stamp()}.csv`, residualCsv(solved.rows, unitSlug(this.state.residualUnit), this.state.decimals + 2), 'text/csv'),
-        exportJson: () => download(`result-${this.stamp()}.json`, resultJson(this.state, solved, pairing, this.meta()), 'application/json'),
-      }),
-      h('section', { class: 'charts', attrs: { 'aria-label': t('chart.title') } }, chart.element),
-    );
-    if (c.comparison) {
-      const view = comparisonView(this.state, c.comparison, pairing, solved.residualFactor);
-      this.charts.push(...view.charts);
-      this.compareHost.append(view.element);
-    }
-  }
-
-  private meta() {
-    return { tool: TOOL_NAME, version: this.env.version, created: this.now().toISOString(), inputHash: inputHash(this.state) };
-  }
-
-  /** B-only points of the common lists, then the points pasted under "Transform other points". */
-  private transformOtherPoints(c: Computation): Outcome<MovedPoint[]> | null {
-    const solved = c.solved?.ok ? c.solved.value : null;
-    if (!solved || !c.b?.ok || !c.pairing?.ok) return null;
-    const b = c.b.value;
-    const onlyB = { ...b, points: c.pairing.value.onlyB.map((p) => b.points[p.b]) };
-    const text = this.state.otherPoints;
-    if (text.trim() === '' && onlyB.points.length === 0) return null;
-    return attempt(() => [
-      ...transformOthers(solved.report, onlyB),
-      ...(text.trim() === '' ? [] : transformOthers(solved.report, parsePoints(text))),
-    ]);
-  }
-
-  private downloadOthers(): void {
-    if (this.moved?.ok) download(`points-in-A-${this.stamp()}.csv`, othersCsv(this.moved.value, coordinateDecimals(this.state.inputUnit) + 2), 'text/csv');
-  }
-
-  private sortBy(column: SortColumn): void {
-    const s = this.state.sort;
-    this.update({ sort: { column, descending: s.column === column ? !s.descending : false } });
-  }
-
-  private toggle(id: string, inFit: boolean): void {
-    const excluded = new Set(this.state.excluded);
-    if (inFit) excluded.delete(id);
-    else excluded.add(id);
-    this.update({ excluded: [...excluded] });
   }
 }

@@ -56,6 +56,19 @@ export function download(name: string, text: string, type: string): void {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
+/** Copies text, falling back to a selection where the Clipboard API is not allowed. */
+export async function copyText(text: string): Promise<void> {
+  try {
+    await navigator.clipboard.writeText(text);
+  } catch {
+    const area = h('textarea', { class: 'visually-hidden', props: { value: text } });
+    document.body.appendChild(area);
+    area.select();
+    document.execCommand('copy');
+    area.remove();
+  }
+}
+
 let uid = 0;
 /** A unique id for label/control pairs. */
 export function nextId(prefix: string): string {

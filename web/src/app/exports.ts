@@ -1,29 +1,25 @@
 // Exports: the residual table as CSV and the result as JSON (schema in docs/result-schema.md),
 // every number to 17 significant digits so scripts get exactly what the solver computed.
+import type { MovedPoint, ResidualRow, Solved } from '../engine/pipeline';
+import { csvCell, csvRow } from '../lib/csv';
 import { fixed, full } from '../lib/format';
 import type { Pairing } from '../lib/pairing';
 import type { FitReport, Statistics, TransformReport } from '../lib/types';
-import type { MovedPoint, ResidualRow, Solved } from './compute';
-import type { AppState } from './state';
+import type { AppState } from '../state/state';
 
 export const RESULT_SCHEMA = 'procrustes-result';
 export const RESULT_VERSION = 1;
 
-/** Quotes a field when CSV needs it. */
-export function csvField(s: string): string {
-  return /[",\n\r]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
-}
-
 /** Points carried into A, as CSV. */
 export function othersCsv(points: MovedPoint[], decimals: number): string {
-  const rows = points.map((p) => [csvField(p.id), ...p.xyz.map((c) => fixed(c, decimals))].join(','));
+  const rows = points.map((p) => csvRow([csvCell(p.id), ...p.xyz.map((c) => fixed(c, decimals))]));
   return ['id,x,y,z', ...rows].join('\n') + '\n';
 }
 
 export function residualCsv(rows: ResidualRow[], unit: string, decimals: number): string {
   const head = ['id', 'in_fit', `dx_${unit}`, `dy_${unit}`, `dz_${unit}`, `d_${unit}`, `loo_d_${unit}`].join(',');
   const body = rows.map((r) =>
-    [csvField(r.id), r.inFit ? 1 : 0, ...[r.dx, r.dy, r.dz, r.d].map((v) => fixed(v, decimals)), Number.isNaN(r.loo) ? '' : fixed(r.loo, decimals)].join(','),
+    csvRow([csvCell(r.id), r.inFit ? '1' : '0', ...[r.dx, r.dy, r.dz, r.d].map((v) => fixed(v, decimals)), Number.isNaN(r.loo) ? '' : fixed(r.loo, decimals)]),
   );
   return [head, ...body].join('\n') + '\n';
 }
@@ -90,7 +86,7 @@ export function resultJson(state: AppState, solved: Solved, pairing: Pairing, me
     created: meta.created,
     input_hash: meta.inputHash,
     direction: 'B -> A',
-    frames: { a: state.a.name, b: state.b.name },
+    frames: { a: state.frames[0].name, b: state.frames[1].name },
     length_unit: state.inputUnit,
     model: { kind: r.model.kind, parameters: r.parameterCount, fixed_scale: r.model.kind === 'fixed_scale' ? r.model.scale : null },
     ...(transformJson(r.transform) as Record<string, Json>),
@@ -127,7 +123,7 @@ export function resultJson(state: AppState, solved: Solved, pairing: Pairing, me
  * code units in two 32-bit lanes with different primes, 12 hex digits. Cheap enough for every
  * redraw of large lists. */
 export function inputHash(state: AppState): string {
-  const text = JSON.stringify([state.a.text, state.b.text, state.inputUnit, state.model, state.fixedScale, state.fixedScaleUnit, [...state.excluded].sort()]);
+  const text = JSON.stringify([state.frames.map((f) => f.text), state.inputUnit, state.model, state.fixedScale, state.fixedScaleUnit, [...state.excluded].sort()]);
   let h1 = 0x811c9dc5;
   let h2 = 0x050c5d1f;
   for (let i = 0; i < text.length; i++) {

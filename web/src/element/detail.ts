@@ -2,7 +2,7 @@
 // common points' IDs, a copy, so a listener cannot change what the calculator shows or exports.
 import type { Pairing } from '../lib/pairing';
 import type { FitReport } from '../lib/types';
-import type { Solved } from '../app/compute';
+import type { Solved } from '../engine/pipeline';
 
 type Plain<T> = { [K in keyof T]: T[K] extends Float64Array ? number[] : T[K] extends Float64Array | null ? number[] | null : T[K] };
 

@@ -1,7 +1,9 @@
 // The element's starting state: a child <script type="application/json"> preset, then the
-// attributes on top, validated as a session file is (unknown values take their defaults).
-import { fromSession, SESSION_FORMAT, SESSION_VERSION } from '../app/session';
-import { emptyState, type AppState } from '../app/state';
+// attributes on top, checked as a session file is. A value that is refused is named in a notice
+// on the calculator, and the state falls back to the defaults.
+import type { Failure } from '../state/outcome';
+import { stateOfVersion, SESSION_VERSION } from '../state/session';
+import { emptyState, type AppState } from '../state/state';
 
 type Preset = Record<string, unknown>;
 
@@ -38,16 +40,20 @@ function fromAttributes(el: HTMLElement): Preset {
   attr('input-unit', (v) => (out.inputUnit = v));
   // µ is awkward to type in wiki markup.
   attr('residual-unit', (v) => (out.residualUnit = v === 'um' ? 'µm' : v));
-  attr('tolerance', (v) => (out.tolerance = Number(v)));
-  attr('decimals', (v) => (out.decimals = Number(v)));
+  attr('tolerance', (v) => (out.tolerance = v));
+  attr('decimals', (v) => (out.decimals = /^\d+$/.test(v) ? Number(v) : v));
   attr('a-points', (v) => (out.a = v));
   attr('b-points', (v) => (out.b = v));
   return out;
 }
 
-export function initialState(el: HTMLElement): AppState {
-  const state = { ...presetScript(el), ...fromAttributes(el) };
-  state.a = pane(state.a);
-  state.b = pane(state.b);
-  return fromSession(JSON.stringify({ format: SESSION_FORMAT, version: SESSION_VERSION, state })) ?? emptyState();
+/** The preset and attributes as a state, or the defaults and what was refused. */
+export function initialState(el: HTMLElement): { state: AppState; error: Failure | null } {
+  const { a, b, tolerance, ...rest } = { ...presetScript(el), ...fromAttributes(el) };
+  const state: Record<string, unknown> = { ...rest };
+  if (a !== undefined || b !== undefined) state.frames = [pane(a) ?? { name: '', text: '' }, pane(b) ?? { name: '', text: '' }];
+  // A bare tolerance is in the residual unit, as the attribute documents.
+  if (tolerance !== undefined) state.tolerance = typeof tolerance === 'object' ? tolerance : { text: String(tolerance), unit: rest.residualUnit ?? 'µm' };
+  const r = stateOfVersion(state, SESSION_VERSION);
+  return r.ok ? { state: r.value, error: null } : { state: emptyState(), error: r.error };
 }

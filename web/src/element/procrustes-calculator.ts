@@ -6,7 +6,6 @@ import appCss from '../styles.css?inline';
 import uplotCss from 'uplot/dist/uPlot.min.css?inline';
 import embedCss from '../embed/embed.css?inline';
 import { App } from '../app/app';
-import { MemoryStore } from '../embed/memory-store';
 import { resultDetail, type ResultDetail } from './detail';
 import { initialState } from './options';
 
@@ -49,13 +48,16 @@ class ProcrustesCalculator extends HTMLElement {
     root.className = this.hasAttribute('compact') ? 'procrustes-root compact' : 'procrustes-root';
     shadow.append(root);
     const lang = this.getAttribute('lang');
+    const initial = initialState(this);
     new App(root, {
-      store: new MemoryStore(),
       languages: lang ? [lang] : (navigator.languages ?? [navigator.language]),
       version: __APP_VERSION__,
       embedded: true,
-      initial: () => initialState(this),
-      onResult: (solved, pairing) => {
+      initial: () => initial.state,
+      initialNotice: initial.error,
+      onResult: (r) => {
+        const solved = r.fit?.ok ? r.fit.value : null;
+        const pairing = r.pairing?.ok ? r.pairing.value : null;
         this.#result = solved && pairing ? resultDetail(solved, pairing) : null;
         this.dispatchEvent(new CustomEvent('result', { bubbles: true, composed: true, detail: this.#result }));
       },

@@ -1,10 +1,11 @@
 // Grouped bars of dx, dy and dz per point with the tolerance band, as in the paper's Figs 2-4.
-// Drawn with uPlot from columnar Float64Arrays. Each chart is drawn twice: at screen size, and
-// at twice the size for print, where CSS scales it down so lines and text stay sharp on paper.
+// Drawn with uPlot from columnar Float64Arrays. Each chart is drawn twice: at screen size, and at
+// twice the size for print, where CSS scales it down so lines and text stay sharp on paper. The
+// colour key is ours (HTML), so it prints, and a text summary stands in for the canvas.
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import { fixed } from '../../lib/format';
-import { t } from '../../i18n/i18n';
+import type { T } from '../../i18n/i18n';
 import { h } from '../dom';
 
 export interface ChartData {
@@ -31,17 +32,22 @@ export function chartRange(sets: ChartData[], tolerance: number): number {
   return m > 0 ? m * 1.15 : 1;
 }
 
+/** dx, dy, dz; the same colours are in styles.css for the key. */
 const COLORS = ['#1f5fa8', '#d0731d', '#2e8b57'];
 const BAR = 0.26;
+/** Width of the y axis at screen scale; styles.css indents the title by it to centre it over the plot. */
+const Y_AXIS = 60;
 
-function build(data: ChartData, o: ChartOptions, target: HTMLElement, scale: number): uPlot {
+function build(t: T, data: ChartData, o: ChartOptions, target: HTMLElement, scale: number): uPlot {
   const n = data.ids.length;
   const xs = Float64Array.from({ length: n }, (_, i) => i + 1);
+  const value = (_u: uPlot, v: number | null) => (v === null || !Number.isFinite(v) ? '' : fixed(v, o.decimals));
   const series = (label: string, k: number): uPlot.Series => ({
     label,
     fill: COLORS[k],
     stroke: COLORS[k],
     width: 0,
+    value,
     points: { show: false },
     paths: uPlot.paths.bars!({
       disp: {
@@ -72,14 +78,20 @@ function build(data: ChartData, o: ChartOptions, target: HTMLElement, scale: num
     {
       width: 720 * scale,
       height: 300 * scale,
-      legend: { show: scale === 1 },
+      legend: { show: scale === 1, live: true },
       cursor: { show: scale === 1, drag: { x: false, y: false } },
       scales: { x: { time: false, range: [0.5, n + 0.5] }, y: { range: [-o.range, o.range] } },
       axes: [
         { ...axis, label: t('chart.point'), labelFont: font, splits: () => Array.from(xs), values: (_u, splits) => splits.map((v) => data.ids[v - 1] ?? '') },
-        { ...axis, label: t('chart.axis', { unit: o.unit }), labelFont: font, size: 60 * scale, values: (_u, splits) => splits.map((v) => fixed(v, o.decimals)) },
+        { ...axis, label: t('chart.axis', { unit: o.unit }), labelFont: font, size: Y_AXIS * scale, values: (_u, splits) => splits.map((v) => fixed(v, o.decimals)) },
       ],
-      series: [{ label: t('chart.point') }, series(t('residuals.dx'), 0), series(t('residuals.dy'), 1), series(t('residuals.dz'), 2)],
+      series: [
+        // The hover label names the point, not its row number; idle, it is blank.
+        { label: t('chart.point'), value: (_u, v) => (v === null ? '' : (data.ids[Math.round(v) - 1] ?? '')) },
+        series(t('residuals.dx'), 0),
+        series(t('residuals.dy'), 1),
+        series(t('residuals.dz'), 2),
+      ],
       hooks: { draw: [tolerance] },
     },
     [xs, data.dx, data.dy, data.dz] as unknown as uPlot.AlignedData,
@@ -87,22 +99,36 @@ function build(data: ChartData, o: ChartOptions, target: HTMLElement, scale: num
   );
 }
 
+/** The chart's content in words, for screen readers and as the canvas's text alternative. */
+function describe(t: T, data: ChartData, o: ChartOptions): string {
+  const worst = (arr: Float64Array) => {
+    let k = -1;
+    arr.forEach((v, i) => {
+      if (Number.isFinite(v) && (k < 0 || Math.abs(v) > Math.abs(arr[k]))) k = i;
+    });
+    return k < 0 ? '—' : `${fixed(arr[k], o.decimals)} ${o.unit} (${data.ids[k]})`;
+  };
+  return t('chart.summary', { count: data.ids.length, x: worst(data.dx), y: worst(data.dy), z: worst(data.dz) });
+}
+
 export interface ChartHandle {
   element: HTMLElement;
   destroy(): void;
 }
 
-export function errorChart(data: ChartData, o: ChartOptions, testId = 'chart'): ChartHandle {
-  const screen = h('div', { class: 'chart-screen no-print' });
-  const print = h('div', { class: 'chart-print print-only' });
-  const element = h(
-    'figure',
-    { class: 'chart', attrs: { 'data-testid': testId } },
+export function errorChart(t: T, data: ChartData, o: ChartOptions, testId = 'chart'): ChartHandle {
+  const screen = h('div', { class: 'chart-screen no-print', attrs: { 'aria-hidden': 'true' } });
+  const print = h('div', { class: 'chart-print print-only', attrs: { 'aria-hidden': 'true' } });
+  const key = h('ul', { class: 'chart-key', attrs: { 'aria-hidden': 'true' } },
+    (['residuals.dx', 'residuals.dy', 'residuals.dz'] as const).map((k, i) => h('li', {}, h('span', { class: `swatch swatch-${i}` }), t(k))),
+    o.tolerance > 0 ? h('li', {}, h('span', { class: 'swatch tolerance-line' }), t('chart.tolerance', { value: `${fixed(o.tolerance, o.decimals)} ${o.unit}` })) : null,
+  );
+  const element = h('figure', { class: 'chart', attrs: { 'data-testid': testId, role: 'img', 'aria-label': describe(t, data, o) } },
     h('div', { class: 'chart-title' }, o.title),
     screen,
     print,
-    o.tolerance > 0 ? h('figcaption', {}, t('chart.tolerance', { value: `${fixed(o.tolerance, o.decimals)} ${o.unit}` })) : null,
+    key,
   );
-  const plots = [build(data, o, screen, 1), build(data, o, print, 2)];
+  const plots = [build(t, data, o, screen, 1), build(t, data, o, print, 2)];
   return { element, destroy: () => plots.forEach((p) => p.destroy()) };
 }

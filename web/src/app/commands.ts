@@ -1,0 +1,81 @@
+// The toolbar's commands and the downloads: example, clear, session files, share links, exports.
+import type { Result } from '../engine/pipeline';
+import type { T } from '../i18n/i18n';
+import { coordinateDecimals, unitSlug } from '../lib/units';
+import { readSession, toSession } from '../state/session';
+import { encodeShare } from '../state/share';
+import { emptyState, type AppState } from '../state/state';
+import { copyText, download } from './dom';
+import { exampleState } from './example';
+import { othersCsv, residualCsv, resultJson } from './exports';
+import type { Notice } from './view';
+
+export interface CommandEnv {
+  t(): T;
+  state(): AppState;
+  result(): Result;
+  meta(): { version: string; created: string; inputHash: string };
+  now(): Date;
+  note(text: string): void;
+  notice(n: Notice): void;
+  replace(s: AppState): void;
+}
+
+export interface Commands {
+  loadExample(): void;
+  clear(): void;
+  saveSession(): void;
+  openSession(file: File): void;
+  share(): void;
+  download(kind: 'residuals' | 'result' | 'others'): void;
+}
+
+const hasWork = (s: AppState) => s.frames.some((f) => f.text.trim() !== '');
+
+export function commands(env: CommandEnv): Commands {
+  const stamp = () => env.now().toISOString().slice(0, 19).replace(/[:T]/g, '-');
+  return {
+    loadExample() {
+      if (hasWork(env.state()) && !window.confirm(env.t()('toolbar.confirmExample'))) return;
+      env.replace(exampleState(env.t()));
+    },
+    clear() {
+      if (!window.confirm(env.t()('toolbar.confirmClear'))) return;
+      env.replace(emptyState());
+    },
+    saveSession() {
+      download(`session-${stamp()}.json`, toSession(env.state(), env.now()), 'application/json');
+    },
+    openSession(file) {
+      // A file that is not a session changes nothing; the notice says what is wrong with it.
+      file.text().then(
+        (text) => {
+          const r = readSession(text);
+          if (r.ok) env.replace(r.value);
+          else env.notice({ kind: 'session-error', error: r.error, file: file.name });
+        },
+        () => env.notice({ kind: 'session-error', error: { code: 'file_unreadable', details: {} }, file: file.name }),
+      );
+    },
+    share() {
+      const fragment = encodeShare(env.state());
+      if (!fragment) {
+        env.note(env.t()('toolbar.shareTooLong'));
+        return;
+      }
+      const link = `${location.href.split('#')[0]}#${fragment}`;
+      void copyText(link).then(() => env.note(env.t()('toolbar.shareCopied')));
+    },
+    download(kind) {
+      const state = env.state();
+      const r = env.result();
+      if (kind === 'others') {
+        if (r.others?.ok) download(`points-in-A-${stamp()}.csv`, othersCsv(r.others.value, coordinateDecimals(state.inputUnit) + 2), 'text/csv');
+        return;
+      }
+      if (!r.fit?.ok || !r.pairing?.ok) return;
+      if (kind === 'residuals') download(`residuals-${stamp()}.csv`, residualCsv(r.fit.value.rows, unitSlug(state.residualUnit), state.decimals + 2), 'text/csv');
+      else download(`result-${stamp()}.json`, resultJson(state, r.fit.value, r.pairing.value, { tool: 'procrustes-calculator', ...env.meta() }), 'application/json');
+    },
+  };
+}

@@ -1,0 +1,63 @@
+// The page: which sections, in which order and in which containers.
+import { h } from './dom';
+import { FRAME_COUNT } from '../state/state';
+import { unitSlug } from '../lib/units';
+import { group, type Section } from './view';
+import { bars } from './views/bars';
+import { errorChart, chartRange, type ChartData } from './views/chart';
+import { comparison } from './views/compare';
+import { footer, header, toolbarNote } from './views/header';
+import { notices } from './views/notices';
+import { options } from './views/options';
+import { others } from './views/others';
+import { pane } from './views/pane';
+import { reportAppendix, reportHeader } from './views/report';
+import { residuals } from './views/residuals';
+import { results } from './views/results';
+
+/** The per-axis chart of the fit, under the residual table. */
+const chart: Section = {
+  deps: (c) => [c.lang, c.result.fit, c.result.pairing, c.state.decimals, c.result.tolerance],
+  render: (c) => {
+    const el = h('section', { class: 'charts', attrs: { 'aria-label': c.t('chart.title') } });
+    const fit = c.result.fit;
+    if (!fit?.ok || !c.result.pairing?.ok) return el;
+    const rows = fit.value.rows;
+    const data: ChartData = {
+      ids: rows.map((r) => r.id),
+      dx: Float64Array.from(rows, (r) => r.dx),
+      dy: Float64Array.from(rows, (r) => r.dy),
+      dz: Float64Array.from(rows, (r) => r.dz),
+    };
+    const unit = c.t(`units.${unitSlug(c.state.residualUnit)}`);
+    const handle = errorChart(c.t, data, { title: h('span', {}, c.t('chart.title')), unit, tolerance: c.result.tolerance, decimals: c.state.decimals, range: chartRange([data], c.result.tolerance) });
+    c.onDispose(handle.destroy);
+    el.append(handle.element);
+    return el;
+  },
+};
+
+export function pageSections(): Section[] {
+  return [
+    header,
+    toolbarNote,
+    notices,
+    group(
+      (c) => [c.lang],
+      () => h('main', {}),
+      [
+        reportHeader,
+        group((c) => [c.lang], () => h('div', { class: 'panes' }), Array.from({ length: FRAME_COUNT }, (_, i) => pane(i))),
+        options,
+        results,
+        residuals,
+        chart,
+        comparison,
+        bars,
+        others,
+        reportAppendix,
+      ],
+    ),
+    footer,
+  ];
+}

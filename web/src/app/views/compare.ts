@@ -1,0 +1,108 @@
+// The method comparison: editors for external results, one table of figures for every method,
+// and one chart per method on a shared scale, as the paper argues with Figs 2-4. An external
+// result that cannot be used says why, instead of vanishing.
+import { FIGURES, figure, type MethodResult } from '../../lib/compare';
+import { fixed } from '../../lib/format';
+import { unitSlug } from '../../lib/units';
+import type { T } from '../../i18n/i18n';
+import type { ExternalResult } from '../../state/state';
+import { append, data, h, nextId } from '../dom';
+import { errorText } from '../messages';
+import { group, type Ctx, type Section } from '../view';
+import { chartRange, errorChart, type ChartData } from './chart';
+
+export function methodLabel(t: T, m: MethodResult): HTMLElement {
+  return m.kind === 'external' ? data(m.name, 'user') : h('span', {}, t(`method.${m.kind}`));
+}
+
+function editors(c: Ctx): HTMLElement {
+  const { t, act, state } = c;
+  const set = (externals: ExternalResult[]) => act.update({ externals });
+  const change = (i: number, patch: Partial<ExternalResult>) => set(c.state.externals.map((e, k) => (k === i ? { ...e, ...patch } : e)));
+  return h('div', { class: 'externals no-print' },
+    state.externals.map((e, i) => {
+      const nameId = nextId('ext-name');
+      const textId = nextId('ext-points');
+      return h('div', { class: 'external', attrs: { 'data-testid': 'external' } },
+        h('label', { attrs: { for: nameId } }, t('compare.externalName')),
+        h('input', { id: nameId, attrs: { type: 'text', 'data-focus': `ext-name-${i}` }, props: { value: e.name }, on: { input: (ev) => change(i, { name: (ev.target as HTMLInputElement).value }) } }),
+        h('label', { attrs: { for: textId } }, t('compare.externalPoints')),
+        h('textarea', { id: textId, attrs: { rows: 5, spellcheck: 'false', wrap: 'off', 'data-testid': 'external-points', 'data-focus': `ext-points-${i}` }, props: { value: e.text }, on: { input: (ev) => change(i, { text: (ev.target as HTMLTextAreaElement).value }) } }),
+        h('button', { attrs: { type: 'button', 'aria-label': t('compare.removeWhat', { name: e.name }) }, on: { click: () => act.replace({ ...c.state, externals: c.state.externals.filter((_, k) => k !== i) }) } }, t('compare.remove')),
+      );
+    }),
+    h('button', {
+      attrs: { type: 'button', 'data-testid': 'add-external', 'data-focus': 'add-external' },
+      on: { click: () => act.replace({ ...c.state, externals: [...c.state.externals, { name: t('compare.externalDefault', { n: c.state.externals.length + 1 }), text: '' }] }) },
+    }, t('compare.add')),
+  );
+}
+
+function output(c: Ctx): HTMLElement {
+  const { t, state, result } = c;
+  const el = h('div', { attrs: { 'data-testid': 'comparison' } });
+  const cmp = result.comparison;
+  const fit = result.fit?.ok ? result.fit.value : null;
+  if (!cmp || !fit || !result.pairing?.ok) {
+    el.append(h('p', { class: 'hint' }, t('compare.none')));
+    return el;
+  }
+  const factor = fit.residualFactor;
+  const unit = t(`units.${unitSlug(state.residualUnit)}`);
+  const dec = state.decimals;
+  const head = h('tr', {},
+    h('th', { attrs: { scope: 'col' } }, t('compare.method')),
+    FIGURES.map((f) => h('th', { attrs: { scope: 'col' } }, t(`compare.${f}`))),
+    h('th', { attrs: { scope: 'col' } }, t('compare.n')),
+  );
+  const rows = cmp.methods.map((m, i) =>
+    h('tr', { attrs: { 'data-testid': 'compare-row', 'data-kind': m.kind } },
+      h('th', { attrs: { scope: 'row' } }, methodLabel(t, m)),
+      FIGURES.map((f) => {
+        const best = cmp.best[f].includes(i);
+        return h('td', { class: best ? 'best' : '', attrs: { 'data-figure': f } },
+          data(m.stats ? fixed(figure(m.stats, f) * factor, dec) : '—'),
+          best ? h('span', { class: 'star', attrs: { title: t('compare.best') } }, h('span', { attrs: { 'aria-hidden': 'true', 'data-raw': true } }, '★'), h('span', { class: 'visually-hidden' }, t('compare.best'))) : null,
+        );
+      }),
+      h('td', {}, data(m.stats ? String(m.stats.count) : '—')),
+    ),
+  );
+  // External results that could not be read, by name, and methods that failed or lack points.
+  const unread = state.externals.flatMap((e, i) => {
+    const p = result.externals[i];
+    if (p === null) return [h('li', {}, t('compare.emptyExternal', { name: e.name }))];
+    return p.ok ? [] : [h('li', { class: 'error' }, t('compare.failed', { name: e.name, message: errorText(t, p.error) }))];
+  });
+  const notes = [
+    ...unread,
+    ...cmp.methods.flatMap((m) => [
+      m.error ? h('li', { class: 'error' }, t('compare.failed', { name: m.name || t(`method.${m.kind as 'similarity'}`), message: errorText(t, m.error) })) : null,
+      m.missing.length ? h('li', {}, t('compare.missing', { name: m.name, ids: m.missing.join(', ') })) : null,
+    ]).filter((x): x is HTMLLIElement => x !== null),
+  ];
+  const ids = result.pairing.value.pairs.map((p) => p.id);
+  const sets: ChartData[] = cmp.methods.map((m) => {
+    const col = (k: number) => Float64Array.from(ids, (_, i) => m.residuals[3 * i + k] * factor);
+    return { ids, dx: col(0), dy: col(1), dz: col(2) };
+  });
+  const range = chartRange(sets, result.tolerance);
+  const charts = cmp.methods.map((m, i) => errorChart(t, sets[i], { title: methodLabel(t, m), unit, tolerance: result.tolerance, decimals: dec, range }, `compare-chart-${i}`));
+  charts.forEach((ch) => c.onDispose(ch.destroy));
+  append(el, [
+    h('div', { class: 'scroll' }, h('table', { attrs: { 'data-testid': 'compare-table' } }, h('caption', {}, t('compare.caption', { unit })), h('thead', {}, head), h('tbody', {}, rows))),
+    notes.length ? h('ul', { class: 'notes', attrs: { 'data-testid': 'compare-notes' } }, notes) : null,
+    h('h3', {}, t('compare.charts')),
+    h('div', { class: 'chart-grid' }, charts.map((ch) => ch.element)),
+  ]);
+  return el;
+}
+
+export const comparison: Section = group(
+  (c) => [c.lang],
+  (c) => h('section', { class: 'comparison', attrs: { 'aria-labelledby': 'compare-title' } }, h('h2', { id: 'compare-title' }, c.t('compare.title'))),
+  [
+    { deps: (c) => [c.lang, c.revision], render: editors },
+    { deps: (c) => [c.lang, c.result.comparison, c.result.fit, c.state.decimals, c.result.tolerance, c.state.externals.map((e) => e.name).join('\u0000'), ...c.result.externals], render: output },
+  ],
+);

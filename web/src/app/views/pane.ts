@@ -1,0 +1,117 @@
+// A frame's pane: its name, its point list (typed, pasted, opened or dropped) and the status line
+// that says how the list was read, or which line is wrong.
+import type { ParsedList } from '../../lib/parse';
+import { frameLetter } from '../../state/state';
+import type { Outcome } from '../../state/outcome';
+import { append, h, nextId } from '../dom';
+import { errorText, warningText } from '../messages';
+import { group, type Ctx, type Section } from '../view';
+
+/** Selects line `line` (1-based) of a textarea, so the user sees where the error is. */
+export function selectLine(area: HTMLTextAreaElement, line: number): void {
+  const lines = area.value.split(/\r\n|\r|\n/);
+  let start = 0;
+  for (let i = 0; i < line - 1 && i < lines.length; i++) start += lines[i].length + 1;
+  area.focus();
+  area.setSelectionRange(start, start + (lines[line - 1]?.length ?? 0));
+}
+
+const title = (c: Ctx, i: number) => c.t(i === 0 ? 'pane.title.reference' : 'pane.title.station', { letter: frameLetter(i) });
+
+function inputs(c: Ctx, i: number): HTMLElement {
+  const { t, act } = c;
+  const frame = c.state.frames[i];
+  const letter = frameLetter(i);
+  const nameId = nextId(`name-${letter}`);
+  const textId = nextId(`points-${letter}`);
+  const testLetter = letter.toLowerCase();
+  const area = h('textarea', {
+    id: textId,
+    attrs: { rows: 12, spellcheck: 'false', autocomplete: 'off', wrap: 'off', 'data-testid': `points-${testLetter}`, 'data-focus': `points-${i}` },
+    props: { value: frame.text },
+    on: { input: () => act.frame(i, { text: area.value }) },
+  });
+  const open = (f: File) => act.openPoints(f, (text) => act.frame(i, { text }), title(c, i));
+  const fileInput = h('input', {
+    class: 'visually-hidden',
+    attrs: { type: 'file', accept: '.csv,.txt,.tsv,.dat,text/plain,text/csv', tabindex: -1, 'aria-hidden': 'true', 'data-testid': `file-${testLetter}` },
+    on: {
+      change: () => {
+        const f = fileInput.files?.[0];
+        fileInput.value = '';
+        if (f) open(f);
+      },
+    },
+  });
+  area.addEventListener('dragover', (e) => {
+    e.preventDefault();
+    area.classList.add('drop');
+  });
+  area.addEventListener('dragleave', () => area.classList.remove('drop'));
+  area.addEventListener('drop', (e) => {
+    e.preventDefault();
+    area.classList.remove('drop');
+    const f = e.dataTransfer?.files?.[0];
+    if (f) open(f);
+  });
+  return h('div', {},
+    h('label', { attrs: { for: nameId } }, t('pane.name')),
+    h('input', {
+      id: nameId,
+      attrs: { type: 'text', 'data-testid': `name-${testLetter}`, 'data-focus': `name-${i}` },
+      props: { value: frame.name },
+      on: { input: (e) => act.frame(i, { name: (e.target as HTMLInputElement).value }) },
+    }),
+    h('label', { attrs: { for: textId } }, t('pane.points')),
+    area,
+    h('div', { class: 'row' },
+      h('button', { attrs: { type: 'button', 'aria-label': t('pane.openFor', { frame: title(c, i) }), 'data-focus': `open-${i}` }, on: { click: () => fileInput.click() } }, t('pane.open')),
+      fileInput,
+      h('span', { class: 'hint' }, t('pane.drop')),
+    ),
+  );
+}
+
+function status(c: Ctx, i: number, outcome: Outcome<ParsedList> | null): HTMLElement {
+  const { t } = c;
+  const testLetter = frameLetter(i).toLowerCase();
+  const el = h('div', { class: 'status', attrs: { 'data-testid': `status-${testLetter}` } });
+  if (!outcome) {
+    el.append(h('p', { class: 'hint' }, t('pane.empty')));
+    return el;
+  }
+  if (!outcome.ok) {
+    const line = outcome.error.details.line;
+    const root = () => el.closest('.pane')?.querySelector<HTMLTextAreaElement>('textarea');
+    append(el, [
+      h('p', { class: 'error', attrs: { role: 'alert' } }, errorText(t, outcome.error)),
+      typeof line === 'number' ? h('button', { attrs: { type: 'button' }, on: { click: () => { const a = root(); if (a) selectLine(a, line); } } }, t('pane.goToLine', { line })) : null,
+    ]);
+    return el;
+  }
+  const l = outcome.value;
+  append(el, [
+    h('p', { class: 'ok parts' },
+      h('span', {}, t('pane.summary', { count: l.points.length, ids: t(l.hasIds ? 'pane.withIds' : 'pane.withoutIds'), separator: t(`separator.${l.separator}`) })),
+      l.headerLine !== null ? h('span', {}, t('pane.headerLine', { line: l.headerLine })) : null,
+      l.decimalComma ? h('span', {}, t('pane.decimalComma')) : null,
+    ),
+    l.notes.map((n) => h('p', { class: 'warn' }, warningText(t, n))),
+  ]);
+  return el;
+}
+
+/** The pane of frame `i`: inputs rebuilt only when the texts are replaced, status on every parse. */
+export function pane(i: number): Section {
+  return group(
+    (c) => [c.lang, c.revision],
+    (c) => {
+      const titleId = nextId(`title-${frameLetter(i)}`);
+      return h('section', { class: `pane pane-${frameLetter(i).toLowerCase()}`, attrs: { 'aria-labelledby': titleId } }, h('h2', { id: titleId }, title(c, i)));
+    },
+    [
+      { deps: (c) => [c.lang, c.revision], render: (c) => inputs(c, i) },
+      { deps: (c) => [c.lang, c.result.frames[i]], render: (c) => status(c, i, c.result.frames[i]) },
+    ],
+  );
+}

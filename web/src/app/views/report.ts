@@ -1,0 +1,56 @@
+// The printed report: a header with what a filed report must say about its data, and an appendix
+// listing the input coordinates the transform was computed from.
+import { fixed } from '../../lib/format';
+import type { ParsedList } from '../../lib/parse';
+import { coordinateDecimals, unitSlug } from '../../lib/units';
+import type { MessageKey } from '../../i18n/i18n';
+import { frameLetter } from '../../state/state';
+import { data, h } from '../dom';
+import type { Ctx, Section } from '../view';
+
+function header(c: Ctx): HTMLElement {
+  const { t, state, result } = c;
+  const meta = c.meta();
+  const unit = (u: Parameters<typeof unitSlug>[0]) => t(`units.${unitSlug(u)}`);
+  const row = (key: MessageKey, value: HTMLElement) => h('tr', {}, h('th', { attrs: { scope: 'row' } }, t(key)), h('td', {}, value));
+  const model = result.fit?.ok ? t(`method.${result.fit.value.report.model.kind}`) : '—';
+  return h('section', { class: 'report-header print-only', attrs: { 'data-testid': 'report-header' } },
+    h('h2', {}, t('report.title')),
+    h('table', {}, h('tbody', {},
+      row('report.date', data(meta.created.slice(0, 16).replace('T', ' ') + ' UTC')),
+      row('report.version', data(meta.version)),
+      row('report.hash', data(meta.inputHash)),
+      row('report.frames', h('span', {}, t('report.frameLine', { a: state.frames[0].name, b: state.frames[1].name }))),
+      row('report.units', h('span', {}, t('report.unitLine', { input: unit(state.inputUnit), residual: unit(state.residualUnit) }))),
+      row('report.model', h('span', {}, model)),
+      row('report.tolerance', h('span', {}, result.tolerance > 0 ? `${fixed(result.tolerance, state.decimals)} ${unit(state.residualUnit)}` : t('report.toleranceOff'))),
+      row('report.direction', data('B → A: a = S·R·b + T')),
+    )),
+  );
+}
+
+function frameTable(c: Ctx, i: number, list: ParsedList): HTMLElement {
+  const d = coordinateDecimals(c.state.inputUnit);
+  return h('div', { class: 'block' },
+    h('h3', {}, c.t('report.inputFrame', { letter: frameLetter(i), name: c.state.frames[i].name })),
+    h('table', { class: 'appendix-table' },
+      h('thead', {}, h('tr', {}, h('th', { attrs: { scope: 'col' } }, c.t('residuals.id')), ['x', 'y', 'z'].map((a) => h('th', { attrs: { scope: 'col' } }, data(a, 'axis'))))),
+      h('tbody', {}, list.points.map((p, k) => h('tr', {}, h('th', { attrs: { scope: 'row' } }, data(p.id ?? String(k + 1), 'id')), p.xyz.map((v) => h('td', {}, data(fixed(v, d))))))),
+    ),
+  );
+}
+
+function appendix(c: Ctx): HTMLElement {
+  const lists = c.result.frames.flatMap((f, i) => (f?.ok ? [frameTable(c, i, f.value)] : []));
+  return h('section', { class: 'appendix print-only', attrs: { 'data-testid': 'appendix' } }, h('h2', {}, c.t('report.appendix')), lists);
+}
+
+export const reportHeader: Section = {
+  deps: (c) => [c.lang, c.result.fit, c.result.tolerance, c.state.frames.map((f) => f.name).join('\u0000'), c.state.inputUnit, c.state.residualUnit, c.state.decimals, ...c.result.frames],
+  render: header,
+};
+
+export const reportAppendix: Section = {
+  deps: (c) => [c.lang, c.state.inputUnit, ...c.result.frames],
+  render: appendix,
+};

@@ -1,0 +1,191 @@
+// The transform's parameters with their σ, its matrices, the summary statistics and the warnings;
+// or, when there is no fit, why not.
+import type { Solved } from '../../engine/pipeline';
+import { fixed, full, sigma } from '../../lib/format';
+import type { Pairing } from '../../lib/pairing';
+import type { Statistics, TransformReport } from '../../lib/types';
+import { coordinateDecimals, unitSlug } from '../../lib/units';
+import type { MessageKey, T } from '../../i18n/i18n';
+import { copyText, data, h } from '../dom';
+import { errorText, warningText } from '../messages';
+import type { Ctx, Section } from '../view';
+
+function copyButton(t: T, label: string, text: () => string, testId: string): HTMLElement {
+  const note = h('span', { class: 'hint', attrs: { role: 'status' } });
+  const button = h('button', {
+    attrs: { type: 'button', 'aria-label': t('results.copyWhat', { what: label }), 'data-testid': testId, 'data-focus': testId },
+    on: { click: () => void copyText(text()).then(() => note.replaceChildren(t('results.copied'))) },
+  }, t('results.copy'));
+  return h('span', { class: 'copy no-print' }, button, note);
+}
+
+function matrixTable(values: number[], columns: number, decimals: number, label: string, testId: string): HTMLElement {
+  const rows = [];
+  for (let r = 0; r < values.length / columns; r++) {
+    rows.push(h('tr', {}, values.slice(r * columns, r * columns + columns).map((v) => h('td', {}, data(fixed(v, decimals))))));
+  }
+  return h('table', { class: 'matrix', attrs: { 'aria-label': label, 'data-testid': testId } }, h('tbody', {}, rows));
+}
+
+/** A matrix as tab-separated rows with every digit, for pasting into other tools. */
+export function matrixText(values: number[], columns: number): string {
+  const rows = [];
+  for (let r = 0; r < values.length / columns; r++) rows.push(values.slice(r * columns, r * columns + columns).map(full).join('\t'));
+  return rows.join('\n');
+}
+
+/** A number with its unit beside it, so a value in degrees and a σ in arcseconds cannot be confused. */
+function withUnit(value: string, unit: string): HTMLElement {
+  return h('span', {}, data(value), unit ? h('span', { class: 'unit' }, ` ${unit}`) : null);
+}
+
+function parameterRow(t: T, key: MessageKey, value: HTMLElement, sd: HTMLElement | string, testId: string): HTMLElement {
+  return h('tr', { attrs: { 'data-testid': testId } },
+    h('th', { attrs: { scope: 'row' } }, t(key)),
+    h('td', {}, value),
+    h('td', {}, typeof sd === 'string' ? h('span', { class: 'hint' }, sd) : sd),
+  );
+}
+
+function parameters(c: Ctx, s: Solved): HTMLElement {
+  const { t } = c;
+  const r = s.report;
+  const tr = r.transform;
+  const lu = t(`units.${unitSlug(c.state.inputUnit)}`);
+  const cd = coordinateDecimals(c.state.inputUnit) + 1;
+  const fitsScale = r.model.kind === 'similarity';
+  const fixedNote = t('results.fixed');
+  const deg = t('unit.deg');
+  const sec = t('unit.arcsec');
+  return h('table', { class: 'parameters', attrs: { 'data-testid': 'parameters' } },
+    h('thead', {}, h('tr', {}, h('th', { attrs: { scope: 'col' } }, t('results.parameter')), h('th', { attrs: { scope: 'col' } }, t('results.value')), h('th', { attrs: { scope: 'col' } }, t('results.sigma')))),
+    h('tbody', {},
+      parameterRow(t, 'results.scale', withUnit(fixed(tr.scale, 12), ''), fitsScale ? withUnit(sigma(r.sigma.scalePpm * 1e-6), '') : fixedNote, 'param-scale'),
+      parameterRow(t, 'results.scalePpm', withUnit(fixed(tr.scalePpm, 4), t('unit.ppm')), fitsScale ? withUnit(sigma(r.sigma.scalePpm), t('unit.ppm')) : fixedNote, 'param-ppm'),
+      (['results.tx', 'results.ty', 'results.tz'] as const).map((k, i) =>
+        parameterRow(t, k, withUnit(fixed(tr.translation[i], cd), lu), withUnit(sigma(r.sigma.translation[i]), lu), `param-t${'xyz'[i]}`),
+      ),
+      (['results.ex', 'results.ey', 'results.ez'] as const).map((k, i) =>
+        parameterRow(t, k, withUnit(fixed(tr.cardanDegrees[i], 8), deg), withUnit(sigma(r.sigma.cardanArcsec[i]), sec), `param-e${'xyz'[i]}`),
+      ),
+    ),
+  );
+}
+
+function stat(t: T, key: MessageKey, value: HTMLElement, testId: string, params?: Record<string, string | number>): HTMLElement {
+  return h('tr', { attrs: { 'data-testid': testId } }, h('th', { attrs: { scope: 'row' } }, t(key, params)), h('td', {}, value));
+}
+
+export function summaryTable(t: T, s: Statistics, factor: number, decimals: number, unit: string, extra: HTMLElement[] = []): HTMLElement {
+  const triple = (v: number[]) => data(v.map((x) => fixed(x * factor, decimals)).join(' / '));
+  return h('table', { class: 'summary' },
+    h('tbody', {},
+      stat(t, 'results.meanError', withUnit(fixed(s.meanError * factor, decimals), unit), 'stat-m'),
+      stat(t, 'results.rms', triple(s.rms), 'stat-rms', { unit }),
+      stat(t, 'results.maxAxis', triple(s.maxAbs), 'stat-max', { unit }),
+      stat(t, 'results.maxD', withUnit(fixed(s.maxDistance * factor, decimals), unit), 'stat-maxd'),
+      extra,
+    ),
+  );
+}
+
+function inverseParameters(t: T, tr: TransformReport, cd: number, unit: string): HTMLElement {
+  const e = tr.cardanDegrees;
+  return h('table', { class: 'parameters', attrs: { 'data-testid': 'inverse-parameters' } },
+    h('tbody', {},
+      parameterRow(t, 'results.scale', withUnit(fixed(tr.scale, 12), ''), '', 'inv-scale'),
+      (['results.tx', 'results.ty', 'results.tz'] as const).map((k, i) => parameterRow(t, k, withUnit(fixed(tr.translation[i], cd), unit), '', `inv-t${'xyz'[i]}`)),
+      (['results.ex', 'results.ey', 'results.ez'] as const).map((k, i) => parameterRow(t, k, withUnit(fixed(e[i], 8), t('unit.deg')), '', `inv-e${'xyz'[i]}`)),
+    ),
+  );
+}
+
+function transformBlock(t: T, tr: TransformReport, titleKey: MessageKey, testId: string, extra?: HTMLElement): HTMLElement {
+  return h('div', { class: 'block' },
+    h('h3', {}, t(titleKey)),
+    extra,
+    matrixTable(tr.homogeneous, 4, 10, t(titleKey), testId),
+    copyButton(t, t(titleKey), () => matrixText(tr.homogeneous, 4), `copy-${testId}`),
+  );
+}
+
+function pairingLine(c: Ctx, p: Pairing): HTMLElement {
+  const { t } = c;
+  return h('p', { class: 'pairing', attrs: { 'data-testid': 'pairing' } },
+    h('span', {}, t(p.byId ? 'pairing.byId' : 'pairing.byOrder', { count: p.pairs.length })),
+    p.onlyA.length ? h('span', {}, t('pairing.onlyA', { ids: p.onlyA.join(', ') })) : null,
+    p.onlyB.length ? h('span', {}, t('pairing.onlyB', { ids: p.onlyB.map((q) => q.id).join(', ') })) : null,
+  );
+}
+
+function solvedView(c: Ctx, s: Solved, p: Pairing): HTMLElement[] {
+  const { t, state } = c;
+  const r = s.report;
+  const tr = r.transform;
+  const ids = p.pairs.map((q) => q.id);
+  const resUnit = t(`units.${unitSlug(state.residualUnit)}`);
+  const cd = coordinateDecimals(state.inputUnit) + 1;
+  const worst = s.worst >= 0 ? s.rows[s.worst] : null;
+  const q = tr.quaternion;
+  const aa = tr.axisAngle;
+  return [
+    r.warnings.length
+      ? h('div', { class: 'warnings' }, h('h3', {}, t('results.warnings')), h('ul', { attrs: { 'data-testid': 'warnings' } }, r.warnings.map((w) => h('li', {}, warningText(t, w, ids)))))
+      : null,
+    h('div', { class: 'grid' },
+      h('div', { class: 'block' }, h('h3', {}, t('results.parameters')), parameters(c, s), h('p', { class: 'hint' }, t('results.cardanNote'))),
+      h('div', { class: 'block' },
+        h('h3', {}, t('results.summary')),
+        summaryTable(t, r.used, s.residualFactor, state.decimals, resUnit, [
+          worst ? stat(t, 'results.worst', h('span', {}, data(worst.id, 'id'), ' ', withUnit(fixed(worst.d, state.decimals), resUnit)), 'stat-worst') : null,
+          stat(t, 'results.used', data(`${r.used.count} / ${r.all.count}`), 'stat-n'),
+          stat(t, 'results.redundancy', data(String(r.redundancy)), 'stat-r', { p: r.parameterCount }),
+          stat(t, 'results.sigma0', withUnit(fixed(r.sigma0 * s.residualFactor, state.decimals), resUnit), 'stat-sigma0'),
+        ].filter((x): x is HTMLElement => x !== null)),
+      ),
+      h('div', { class: 'block' },
+        h('h3', {}, t('results.rotation')),
+        matrixTable(tr.rotation, 3, 10, t('results.rotation'), 'rotation'),
+        h('p', { class: 'hint' }, t('results.sigmaOf')),
+        matrixTable(r.sigma.rotationMatrix, 3, 10, t('results.sigmaOfRotation'), 'rotation-sigma'),
+        h('h3', {}, t('results.quaternion')),
+        data(q.map((x) => fixed(x, 12)).join(', ')),
+        h('p', { class: 'hint' }, t('results.sigmaOf')),
+        data(r.sigma.quaternion.map((x) => sigma(x)).join(', ')),
+        h('h3', {}, t('results.axisAngle')),
+        data(`${aa.axis.map((x) => fixed(x, 9)).join(', ')}; ${fixed(aa.angle, 8)}°`),
+      ),
+    ),
+    h('div', { class: 'grid wide' },
+      transformBlock(t, tr, 'results.homogeneous', 'homogeneous'),
+      transformBlock(t, r.inverse, 'results.inverse', 'inverse', inverseParameters(t, r.inverse, cd, t(`units.${unitSlug(state.inputUnit)}`))),
+    ),
+  ].filter((x) => x !== null) as HTMLElement[];
+}
+
+function render(c: Ctx): HTMLElement {
+  const { t, result } = c;
+  const section = h('section', { class: 'results', attrs: { 'aria-labelledby': 'results-title' } }, h('h2', { id: 'results-title' }, t('results.title')));
+  if (!result.pairing) {
+    section.append(h('p', { class: 'hint' }, t('results.none')));
+    return section;
+  }
+  if (!result.pairing.ok) {
+    section.append(h('p', { class: 'error', attrs: { role: 'alert', 'data-testid': 'fit-error' } }, errorText(t, result.pairing.error)));
+    return section;
+  }
+  const p = result.pairing.value;
+  section.append(pairingLine(c, p));
+  if (!result.fit) return section;
+  if (!result.fit.ok) {
+    section.append(h('p', { class: 'error', attrs: { role: 'alert', 'data-testid': 'fit-error' } }, t('results.error', { message: errorText(t, result.fit.error, p.pairs.map((q) => q.id)) })));
+    return section;
+  }
+  section.append(...solvedView(c, result.fit.value, p));
+  return section;
+}
+
+export const results: Section = {
+  deps: (c) => [c.lang, c.result.pairing, c.result.fit, c.state.decimals, c.state.inputUnit],
+  render,
+};

@@ -1,0 +1,294 @@
+// Where the work persists between visits, guarded so that no storage problem loses it:
+// - storage that throws on access (a sandboxed iframe) falls back to memory and says so;
+// - a failed save (storage full) is reported, and the older copy is marked stale so a reload
+//   says what it restores;
+// - a second tab never overwrites this tab's stored work unnoticed: every save first checks the
+//   stored sequence number; a tab whose copy is behind goes "detached" and keeps its work under
+//   a key of its own, and a tab with nothing unsaved follows the other tab's changes;
+// - a share link opened over stored work is shown detached, with the stored work untouched.
+import { readSession, toSession } from './session';
+import type { AppState } from './state';
+
+/** The part of the Web Storage API used here. */
+export interface StorageLike {
+  getItem(key: string): string | null;
+  setItem(key: string, value: string): void;
+  removeItem(key: string): void;
+}
+
+export const KEYS = {
+  main: 'procrustes-calculator/session',
+  meta: 'procrustes-calculator/session-meta',
+  stale: 'procrustes-calculator/stale',
+  unreadable: 'procrustes-calculator/session-unreadable',
+  tab: (id: string) => `procrustes-calculator/tab/${id}`,
+  tabId: 'procrustes-calculator/tab-id',
+  tabMode: 'procrustes-calculator/tab-mode',
+  lang: 'procrustes-calculator/lang',
+} as const;
+
+/** Why this tab saves under its own key rather than the main copy. */
+export type DetachReason = 'other-tab' | 'link';
+
+export type PersistStatus =
+  | { kind: 'saved' }
+  | { kind: 'memory' } // by design (embedded calculators): nothing to report
+  | { kind: 'unavailable' } // storage blocked: work lives as long as the page
+  | { kind: 'failed'; at: string } // the last save did not fit
+  | { kind: 'detached'; reason: DetachReason };
+
+/** What load() found worth telling the user. */
+export type LoadNotice =
+  | { kind: 'stale'; savedAt: string; failedAt: string }
+  | { kind: 'unreadable'; code: string }
+  | { kind: 'restored-detached'; reason: DetachReason };
+
+interface Meta {
+  tab: string;
+  seq: number;
+  /** Set by "make this tab's work the main copy": other tabs must not silently follow it. */
+  override?: boolean;
+}
+
+/** Access to a storage that may throw on every call, or on the property read itself. */
+export function guardedStorage(get: () => StorageLike | null | undefined): StorageLike | null {
+  try {
+    const s = get();
+    if (!s) return null;
+    const probe = 'procrustes-calculator/probe';
+    s.setItem(probe, '1');
+    s.removeItem(probe);
+    return s;
+  } catch {
+    return null;
+  }
+}
+
+function readMeta(text: string | null): Meta | null {
+  if (!text) return null;
+  try {
+    const m = JSON.parse(text) as Partial<Meta>;
+    return typeof m.tab === 'string' && typeof m.seq === 'number' ? { tab: m.tab, seq: m.seq, override: m.override === true } : null;
+  } catch {
+    return null;
+  }
+}
+
+const randomId = () => Math.random().toString(36).slice(2, 10) + Date.now().toString(36);
+
+export interface PersistenceOptions {
+  /** localStorage, or null when it is unavailable. */
+  local: StorageLike | null;
+  /** sessionStorage (per tab, survives a reload), or null. */
+  session: StorageLike | null;
+  /** True for embedded calculators, which keep their state in memory by design. */
+  memoryOnly?: boolean;
+  now?: () => Date;
+}
+
+export class Persistence {
+  status: PersistStatus;
+  private readonly local: StorageLike | null;
+  private readonly session: StorageLike | null;
+  private readonly tabId: string;
+  /** The main copy's sequence number this tab last read or wrote. */
+  private seq = 0;
+  private readonly now: () => Date;
+
+  constructor(o: PersistenceOptions) {
+    this.local = o.memoryOnly ? null : o.local;
+    this.session = o.memoryOnly ? null : o.session;
+    this.now = o.now ?? (() => new Date());
+    this.status = o.memoryOnly ? { kind: 'memory' } : this.local ? { kind: 'saved' } : { kind: 'unavailable' };
+    this.tabId = this.sessionGet(KEYS.tabId) ?? randomId();
+    this.sessionSet(KEYS.tabId, this.tabId);
+    const mode = this.sessionGet(KEYS.tabMode);
+    if (this.local && (mode === 'other-tab' || mode === 'link')) this.status = { kind: 'detached', reason: mode };
+  }
+
+  /** The stored state to start from, or null, and what the user should be told about it. */
+  load(): { state: AppState | null; notice: LoadNotice | null } {
+    if (!this.local) return { state: null, notice: null };
+    if (this.status.kind === 'detached') {
+      const own = this.read(KEYS.tab(this.tabId));
+      if (own) return { state: own, notice: { kind: 'restored-detached', reason: this.status.reason } };
+      this.attach();
+    }
+    const text = this.get(KEYS.main);
+    this.seq = readMeta(this.get(KEYS.meta))?.seq ?? 0;
+    if (!text) return { state: null, notice: null };
+    const r = readSession(text);
+    if (!r.ok) {
+      // Kept aside, not overwritten by the next save: it may still be recoverable by hand.
+      this.set(KEYS.unreadable, text);
+      this.remove(KEYS.main);
+      return { state: null, notice: { kind: 'unreadable', code: r.error.code } };
+    }
+    const stale = this.staleFlag();
+    return { state: r.value, notice: stale ? { kind: 'stale', savedAt: r.savedAt ?? '', failedAt: stale.failedAt } : null };
+  }
+
+  /** Saves the state where this tab keeps it; returns the new status. */
+  save(state: AppState): PersistStatus {
+    if (!this.local) return this.status;
+    const text = toSession(state, this.now());
+    if (this.status.kind === 'detached') {
+      return this.write(KEYS.tab(this.tabId), text) ? this.status : this.failed();
+    }
+    const meta = readMeta(this.get(KEYS.meta));
+    if (meta && meta.seq !== this.seq) return this.detach('other-tab', state);
+    return this.writeMain(text, false);
+  }
+
+  /**
+   * Another tab wrote the main copy (the `storage` event). A tab with nothing of its own unsaved
+   * follows it and gets the new state; otherwise, or when the other tab overrode the stored work
+   * deliberately, this tab detaches and keeps its work. Returns the state to show, or null.
+   */
+  otherTabSaved(key: string | null, current: AppState): AppState | null {
+    if (!this.local || (key !== KEYS.meta && key !== null) || this.status.kind === 'detached') return null;
+    const meta = readMeta(this.get(KEYS.meta));
+    if (!meta || meta.seq === this.seq) return null;
+    const stored = meta.override ? null : this.read(KEYS.main);
+    if (!stored) {
+      this.detach('other-tab', current);
+      return null;
+    }
+    this.seq = meta.seq;
+    return stored;
+  }
+
+  /** Shows a share link's state without touching the stored work (when there is any). */
+  openLink(linked: AppState, stored: AppState | null): void {
+    if (!this.local || !stored || JSON.stringify(stored) === JSON.stringify(linked)) return;
+    this.detach('link', linked);
+  }
+
+  /** Back to the main copy: returns it (null when there is none); this tab's own copy is dropped. */
+  returnToMain(): AppState | null {
+    this.attach();
+    this.seq = readMeta(this.get(KEYS.meta))?.seq ?? 0;
+    return this.read(KEYS.main);
+  }
+
+  /** Makes this tab's state the main copy; other tabs showing the old one detach and keep it. */
+  makeMain(state: AppState): PersistStatus {
+    this.attach();
+    this.seq = readMeta(this.get(KEYS.meta))?.seq ?? 0;
+    return this.writeMain(toSession(state, this.now()), true);
+  }
+
+  /** The stored language, or null. */
+  language(): string | null {
+    return this.get(KEYS.lang);
+  }
+
+  setLanguage(lang: string): void {
+    this.set(KEYS.lang, lang);
+  }
+
+  private writeMain(text: string, override: boolean): PersistStatus {
+    if (!this.write(KEYS.main, text)) return this.failed();
+    const meta: Meta = { tab: this.tabId, seq: this.seq + 1, ...(override ? { override } : {}) };
+    this.write(KEYS.meta, JSON.stringify(meta));
+    this.seq = meta.seq;
+    this.remove(KEYS.stale);
+    this.status = { kind: 'saved' };
+    return this.status;
+  }
+
+  private detach(reason: DetachReason, state: AppState): PersistStatus {
+    this.status = { kind: 'detached', reason };
+    this.sessionSet(KEYS.tabMode, reason);
+    return this.write(KEYS.tab(this.tabId), toSession(state, this.now())) ? this.status : this.failed();
+  }
+
+  private attach(): void {
+    this.remove(KEYS.tab(this.tabId));
+    this.sessionRemove(KEYS.tabMode);
+    this.status = { kind: 'saved' };
+  }
+
+  private failed(): PersistStatus {
+    const at = this.now().toISOString();
+    // Tiny, so it usually fits where the session did not; the copy it marks stays readable.
+    if (this.status.kind !== 'detached') this.set(KEYS.stale, JSON.stringify({ failedAt: at }));
+    if (this.status.kind !== 'detached') this.status = { kind: 'failed', at };
+    return this.status.kind === 'detached' ? { kind: 'failed', at } : this.status;
+  }
+
+  private staleFlag(): { failedAt: string } | null {
+    try {
+      const v = JSON.parse(this.get(KEYS.stale) ?? 'null') as { failedAt?: unknown } | null;
+      return v && typeof v.failedAt === 'string' ? { failedAt: v.failedAt } : null;
+    } catch {
+      return null;
+    }
+  }
+
+  private read(key: string): AppState | null {
+    const text = this.get(key);
+    const r = text ? readSession(text) : null;
+    return r?.ok ? r.value : null;
+  }
+
+  /** setItem, retried once after dropping the old value of the same key (which may free the
+   * room it needs); false when it still does not fit. */
+  private write(key: string, value: string): boolean {
+    if (this.set(key, value)) return true;
+    const old = this.get(key);
+    this.remove(key);
+    if (this.set(key, value)) return true;
+    if (old !== null) this.set(key, old);
+    return false;
+  }
+
+  private get(key: string): string | null {
+    try {
+      return this.local?.getItem(key) ?? null;
+    } catch {
+      return null;
+    }
+  }
+
+  private set(key: string, value: string): boolean {
+    try {
+      this.local?.setItem(key, value);
+      return true;
+    } catch {
+      return false;
+    }
+  }
+
+  private remove(key: string): void {
+    try {
+      this.local?.removeItem(key);
+    } catch {
+      // nothing to free
+    }
+  }
+
+  private sessionGet(key: string): string | null {
+    try {
+      return this.session?.getItem(key) ?? null;
+    } catch {
+      return null;
+    }
+  }
+
+  private sessionSet(key: string, value: string): void {
+    try {
+      this.session?.setItem(key, value);
+    } catch {
+      // without sessionStorage a reload starts a new tab identity; nothing is lost
+    }
+  }
+
+  private sessionRemove(key: string): void {
+    try {
+      this.session?.removeItem(key);
+    } catch {
+      // as above
+    }
+  }
+}

@@ -1,0 +1,162 @@
+// The calculator's state: everything the user typed or chose, nothing derived. It is what the
+// session file, the share link and localStorage hold, so it stays plain JSON. Each enumeration is
+// listed here once; validateState is the one gate every stored, opened or linked state passes.
+import { LENGTH_UNITS, RESIDUAL_UNITS, type LengthUnit, type ResidualUnit } from '../lib/units';
+import type { Failure } from './outcome';
+
+export const MODEL_KINDS = ['similarity', 'rigid', 'fixed_scale'] as const;
+export type ModelKind = (typeof MODEL_KINDS)[number];
+export const SCALE_UNITS = ['ppm', 'factor'] as const;
+export type ScaleUnit = (typeof SCALE_UNITS)[number];
+export const SORT_COLUMNS = ['order', 'id', 'dx', 'dy', 'dz', 'd', 'loo'] as const;
+export type SortColumn = (typeof SORT_COLUMNS)[number];
+/** Decimal places offered for residuals. */
+export const MAX_DECIMALS = 8;
+
+/** The frames of a station move: index 0 is the reference frame A, index 1 the station B carried
+ * into it. Networks of more stations will lengthen this list. */
+export const FRAME_COUNT = 2;
+export const frameLetter = (i: number): string => String.fromCharCode(65 + i);
+
+export interface FrameInput {
+  /** User text: the frame's name. */
+  name: string;
+  /** User text: the pasted or opened point list. */
+  text: string;
+}
+
+export interface ExternalResult {
+  name: string;
+  /** B's common points carried into A by another tool, e.g. the tracker's move-station output. */
+  text: string;
+}
+
+export interface AppState {
+  frames: FrameInput[];
+  inputUnit: LengthUnit;
+  residualUnit: ResidualUnit;
+  decimals: number;
+  model: ModelKind;
+  /** As typed, so a half-typed number is never rewritten. */
+  fixedScale: string;
+  fixedScaleUnit: ScaleUnit;
+  /** As typed, with its unit; |d| above it is highlighted. Empty or 0 turns it off. */
+  tolerance: { text: string; unit: ResidualUnit };
+  /** IDs of common points taken out of the fit. */
+  excluded: string[];
+  sort: { column: SortColumn; descending: boolean };
+  /** Points measured in B to carry into A. */
+  otherPoints: string;
+  externals: ExternalResult[];
+  bars: { text: string; nominal: string; uncertainty: string };
+}
+
+export function emptyState(): AppState {
+  return {
+    frames: Array.from({ length: FRAME_COUNT }, () => ({ name: '', text: '' })),
+    inputUnit: 'mm',
+    residualUnit: 'µm',
+    decimals: 1,
+    model: 'similarity',
+    fixedScale: '0',
+    fixedScaleUnit: 'ppm',
+    tolerance: { text: '50', unit: 'µm' },
+    excluded: [],
+    sort: { column: 'order', descending: false },
+    otherPoints: '',
+    externals: [],
+    bars: { text: '', nominal: '', uncertainty: '' },
+  };
+}
+
+type Check<T> = (v: unknown, field: string) => T;
+
+class Invalid extends Error {
+  constructor(readonly failure: Failure) {
+    super(failure.code);
+  }
+}
+
+const fail = (field: string, expected: string): never => {
+  throw new Invalid({ code: 'state_field', details: { field, expected } });
+};
+
+const text: Check<string> = (v, field) => (typeof v === 'string' ? v : fail(field, 'text'));
+const bool: Check<boolean> = (v, field) => (typeof v === 'boolean' ? v : fail(field, 'true or false'));
+const oneOf =
+  <T extends string>(allowed: readonly T[]): Check<T> =>
+  (v, field) =>
+    allowed.includes(v as T) ? (v as T) : fail(field, allowed.join(', '));
+const integer =
+  (min: number, max: number): Check<number> =>
+  (v, field) =>
+    Number.isInteger(v) && (v as number) >= min && (v as number) <= max ? (v as number) : fail(field, `an integer from ${min} to ${max}`);
+
+function object(v: unknown, field: string): Record<string, unknown> {
+  return v !== null && typeof v === 'object' && !Array.isArray(v) ? (v as Record<string, unknown>) : fail(field, 'an object');
+}
+
+function list<T>(v: unknown, field: string, item: Check<T>): T[] {
+  if (!Array.isArray(v)) return fail(field, 'a list');
+  return v.map((x, i) => item(x, `${field}[${i}]`));
+}
+
+/** Fields of `shape`, each checked when present and defaulted when absent; unknown names fail. */
+function record<T extends object>(v: unknown, field: string, defaults: T, checks: { [K in keyof T]: Check<T[K]> }): T {
+  const o = object(v, field || 'state');
+  const out = { ...defaults };
+  for (const [k, x] of Object.entries(o)) {
+    const name = field ? `${field}.${k}` : k;
+    if (!(k in checks)) throw new Invalid({ code: 'state_unknown_field', details: { field: name } });
+    if (x !== undefined) out[k as keyof T] = checks[k as keyof T](x, name);
+  }
+  return out;
+}
+
+const frameInput: Check<FrameInput> = (v, field) => record(v, field, { name: '', text: '' }, { name: text, text });
+
+function frames(v: unknown, field: string): FrameInput[] {
+  const out = list(v, field, frameInput);
+  if (out.length !== FRAME_COUNT) fail(field, `${FRAME_COUNT} frames`);
+  return out;
+}
+
+const CHECKS: { [K in keyof AppState]: Check<AppState[K]> } = {
+  frames,
+  inputUnit: oneOf(LENGTH_UNITS),
+  residualUnit: oneOf(RESIDUAL_UNITS),
+  decimals: integer(0, MAX_DECIMALS),
+  model: oneOf(MODEL_KINDS),
+  fixedScale: text,
+  fixedScaleUnit: oneOf(SCALE_UNITS),
+  tolerance: (v, f) => record(v, f, emptyState().tolerance, { text, unit: oneOf(RESIDUAL_UNITS) }),
+  excluded: (v, f) => list(v, f, text),
+  sort: (v, f) => record(v, f, emptyState().sort, { column: oneOf(SORT_COLUMNS), descending: bool }),
+  otherPoints: text,
+  externals: (v, f) => list(v, f, (x, g) => record(x, g, { name: '', text: '' }, { name: text, text })),
+  bars: (v, f) => record(v, f, emptyState().bars, { text, nominal: text, uncertainty: text }),
+};
+
+/** The state in `v`: every field present is checked, absent fields take their defaults, and an
+ * unknown or mistyped field is a Failure naming it (code `state_field` or `state_unknown_field`). */
+export function validateState(v: unknown): { ok: true; value: AppState } | { ok: false; error: Failure } {
+  try {
+    return { ok: true, value: record(v, '', emptyState(), CHECKS) };
+  } catch (e) {
+    if (e instanceof Invalid) return { ok: false, error: e.failure };
+    throw e;
+  }
+}
+
+/** A version-1 state (frames as `a` and `b`, tolerance a number in the residual unit) in today's
+ * shape, for validateState; anything else is returned as it is. */
+export function migrateV1(v: unknown): unknown {
+  if (v === null || typeof v !== 'object' || Array.isArray(v)) return v;
+  const { a, b, tolerance, ...rest } = v as Record<string, unknown>;
+  const out: Record<string, unknown> = { ...rest };
+  if (a !== undefined || b !== undefined) out.frames = [a ?? { name: '', text: '' }, b ?? { name: '', text: '' }];
+  if (typeof tolerance === 'number') {
+    out.tolerance = { text: String(tolerance), unit: RESIDUAL_UNITS.includes(rest.residualUnit as ResidualUnit) ? rest.residualUnit : 'µm' };
+  } else if (tolerance !== undefined) out.tolerance = tolerance;
+  return out;
+}
