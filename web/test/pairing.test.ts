@@ -43,8 +43,15 @@ describe('pairing by ID', () => {
     const e = err as ProcrustesError;
     expect(e.code).toBe('no_common_points');
     expect(e.details).toEqual({ countA: 3, countB: 2, ignoringCase: 2 });
-    expect(e.message).toBe('no point ID occurs in both lists (IDs are case-sensitive; 2 would match ignoring case)');
-    expect(() => pairPoints(list(['a']), list(['b']))).toThrowError(/^no point ID occurs in both lists$/);
+    expect(e.message).toBe('no point ID occurs in both lists (3 in A, 2 in B; 2 would match ignoring case)');
+    expect(() => pairPoints(list(['a']), list(['b']))).toThrowError(/^no point ID occurs in both lists \(1 in A, 1 in B; 0 would match/);
+  });
+
+  it('pairs IDs typed precomposed and decomposed (NFC at parse)', () => {
+    const pa = parsePoints('\u00C51,1,2,3\nB\u0327,4,5,6');
+    const pb = parsePoints('A\u030A1,1,2,3\n\u1E08,4,5,6');
+    expect(pairPoints(pa, pb).pairs.map((p) => p.id)).toEqual(['\u00C51']);
+    expect(pairPoints(pa, pb).onlyA).toEqual(['B\u0327']);
   });
 });
 

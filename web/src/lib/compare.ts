@@ -76,6 +76,18 @@ function fitted(model: Model, ca: Float64Array, cb: Float64Array, weights: numbe
   }
 }
 
+/** How many IDs the error lists. */
+const SHOWN_IDS = 3;
+
+/** The error for an external result that gives none of the common points. */
+function noMatch(ext: ExternalInput): ProcrustesError {
+  const ids = ext.list.points.map((p) => p.id ?? '');
+  const shown = ids.slice(0, SHOWN_IDS).join(', ') + (ids.length > SHOWN_IDS ? ', …' : '');
+  return ext.list.hasIds
+    ? new ProcrustesError('external_no_match', { name: ext.name, count: ids.length, ids: shown })
+    : new ProcrustesError('external_no_rows', { name: ext.name, count: ids.length });
+}
+
 /** Scores an external result; it pairs by ID when it has IDs, by B's row order otherwise. */
 function external(ext: ExternalInput, a: ParsedList, pairing: Pairing, weights: number[]): MethodResult {
   const n = pairing.pairs.length;
@@ -84,6 +96,8 @@ function external(ext: ExternalInput, a: ParsedList, pairing: Pairing, weights: 
   const residuals = new Float64Array(3 * n).fill(NaN);
   const chosen = index.flatMap((j, i) => (j !== undefined && weights[i] > 0 ? [i] : []));
   try {
+    if (index.every((j) => j === undefined)) throw noMatch(ext);
+    if (chosen.length === 0) throw new ProcrustesError('external_none_in_fit', { name: ext.name });
     const moved = coordinates(ext.list, chosen.map((i) => index[i] as number));
     const s = score(moved, coordinates(a, chosen.map((i) => pairing.pairs[i].a)));
     chosen.forEach((i, k) => residuals.set(s.residuals.subarray(3 * k, 3 * k + 3), 3 * i));
