@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import paper from '../../tests/golden/wang2014.json';
 import { applyTransform, fit, invert, score } from '../src/lib/solver';
-import { ProcrustesError } from '../src/lib/errors';
+import { fromWasm, ProcrustesError } from '../src/lib/errors';
 
 const flat = (pts: number[][]) => Float64Array.from(pts.flat());
 const um = (mm: number) => mm * 1000;
@@ -68,5 +68,70 @@ describe('errors', () => {
 
   it('rejects a ragged array', () => {
     expect(() => fit(new Float64Array(8), new Float64Array(9))).toThrowError(ProcrustesError);
+  });
+});
+
+describe('options the facade refuses', () => {
+  const a = flat(paper.a);
+  const b = flat(paper.b);
+  const refused = (options: Parameters<typeof fit>[2]) => {
+    try {
+      fit(a, b, options);
+    } catch (e) {
+      expect(e).toBeInstanceOf(ProcrustesError);
+      return e as ProcrustesError;
+    }
+    throw new Error('expected a ProcrustesError');
+  };
+
+  it.each([-1, NaN, 2.5, Infinity, 2 ** 32])('refuses diagnosticsLimit %s instead of treating it as unlimited', (limit) => {
+    const e = refused({ diagnosticsLimit: limit });
+    expect(e.code).toBe('invalid_diagnostics_limit');
+    expect(e.message).toBe(`diagnostics limit ${String(limit)} is not allowed; it must be a whole number from 0 to 4294967295`);
+  });
+
+  it('accepts the limits at both ends', () => {
+    expect(fit(a, b, { diagnosticsLimit: 0 }).leaveOneOut).toBeNull();
+    expect(fit(a, b, { diagnosticsLimit: 2 ** 32 - 1 }).leaveOneOut).toHaveLength(9);
+  });
+
+  it.each([
+    [NaN, 'NaN'],
+    [-1, '-1'],
+    [Infinity, 'Infinity'],
+    ['1', '1'],
+    [null, 'null'],
+    [undefined, 'undefined'],
+  ])('names the point with weight %s', (bad, shown) => {
+    const weights = [1, 1, 1, 1, bad, 1, 1, 1, 1] as unknown as number[];
+    const e = refused({ weights });
+    expect(e).toMatchObject({ code: 'invalid_weight', details: { point: 4 } });
+    expect(e.message).toBe(`point 5: weight ${shown} is not allowed; a weight is a finite number ≥ 0`);
+  });
+
+  it('refuses weights that are not a list', () => {
+    for (const weights of ['111111111', 1, null]) {
+      expect(refused({ weights: weights as unknown as number[] }).code).toBe('invalid_weights');
+    }
+  });
+
+  it('still takes typed arrays and leaves zero weights out', () => {
+    expect(fit(a, b, { weights: Float64Array.from([0, 1, 1, 1, 1, 1, 1, 1, 1]) }).used.count).toBe(8);
+  });
+});
+
+describe('figures the wasm sends as bit patterns', () => {
+  it.each([
+    ['7ff8000000000000', 'NaN'],
+    ['7ff0000000000000', 'Infinity'],
+    ['fff0000000000000', '-Infinity'],
+    ['bff0000000000000', '-1'],
+  ])('prints f64:%s as %s', (bits, shown) => {
+    const e = fromWasm(new Error(`invalid_scale\t{"scale":"f64:${bits}"}`));
+    expect(e.message).toMatch(new RegExp(`^fixed scale ${shown} is not allowed`));
+  });
+
+  it.each([NaN, Infinity, 0, -1])('refuses a fixed scale of %s, naming it', (scale) => {
+    expect(() => fit(flat(paper.a), flat(paper.b), { model: { kind: 'fixed_scale', scale } })).toThrowError(new RegExp(`^fixed scale ${scale} is not allowed`));
   });
 });

@@ -1,6 +1,6 @@
 // The solver facade: plain objects in and out, wasm objects freed at once.
 import * as wasm from '../../pkg/procrustes_wasm.js';
-import { decodeDetails, fromWasm } from './errors';
+import { decodeDetails, fromWasm, ProcrustesError } from './errors';
 import { warningMessage } from './messages';
 import type {
   FitOptions,
@@ -73,20 +73,55 @@ function withTransform<T>(p: TransformParams, f: (t: wasm.Transform) => T): T {
 }
 
 function modelArgs(model: Model): [string, number] {
-  return model.kind === 'fixed_scale' ? ['fixed_scale', model.scale] : [model.kind, 1];
+  if (model.kind !== 'fixed_scale') return [model.kind, 1];
+  // Checked here too, so the message names NaN or Infinity whatever the wasm build sends.
+  if (typeof model.scale !== 'number' || !(Number.isFinite(model.scale) && model.scale > 0)) {
+    throw new ProcrustesError('invalid_scale', { scale: typeof model.scale === 'number' ? model.scale : String(model.scale) });
+  }
+  return ['fixed_scale', model.scale];
+}
+
+/** The wasm takes a u32, where -1 would wrap round to "no limit". */
+const MAX_LIMIT = 0xffff_ffff;
+
+function checkLimit(limit: unknown): number {
+  if (typeof limit !== 'number' || !Number.isInteger(limit) || limit < 0 || limit > MAX_LIMIT) {
+    // As given, not rounded for display: 2.5 must not read as 2.50 nor 2**32 as 4.29e+9.
+    throw new ProcrustesError('invalid_diagnostics_limit', { limit: String(limit) });
+  }
+  return limit;
+}
+
+/** Weights as the wasm takes them, or the error naming the first bad one (0-based point). */
+function checkWeights(weights: unknown): Float64Array {
+  const list = weights as ArrayLike<unknown> | null;
+  if (typeof weights !== 'object' || list === null || typeof list.length !== 'number') {
+    throw new ProcrustesError('invalid_weights', { given: weights === null ? 'null' : typeof weights });
+  }
+  const out = new Float64Array(list.length);
+  for (let point = 0; point < list.length; point++) {
+    const w = list[point];
+    if (typeof w !== 'number' || !Number.isFinite(w) || w < 0) {
+      throw new ProcrustesError('invalid_weight', { point, weight: typeof w === 'number' ? w : String(w) });
+    }
+    out[point] = w;
+  }
+  return out;
 }
 
 /**
  * Fits B → A to common points: `a` and `b` hold x, y, z of each point in turn, row i of each
  * being the same physical point.
- * @throws ProcrustesError naming the problem and, where there is one, the point (0-based index).
+ * @throws ProcrustesError naming the problem and, where there is one, the point (0-based index);
+ * `invalid_diagnostics_limit` unless the limit is a whole number 0 … 2³²−1, `invalid_weights` /
+ * `invalid_weight` unless the weights are a list of finite numbers ≥ 0.
  */
 export function fit(a: Float64Array, b: Float64Array, options: FitOptions = {}): FitReport {
   ensureWasm();
   const model = options.model ?? { kind: 'similarity' };
   const [kind, scale] = modelArgs(model);
-  const weights = options.weights ? Float64Array.from(options.weights) : undefined;
-  const limit = options.diagnosticsLimit ?? DEFAULT_DIAGNOSTICS_LIMIT;
+  const weights = options.weights === undefined ? undefined : checkWeights(options.weights);
+  const limit = checkLimit(options.diagnosticsLimit ?? DEFAULT_DIAGNOSTICS_LIMIT);
   const r = wasmCall(() => wasm.fit(a, b, weights, kind, scale, limit));
   try {
     const t = r.transform;
