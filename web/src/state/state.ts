@@ -107,7 +107,7 @@ function record<T extends object>(v: unknown, field: string, defaults: T, checks
   const out = { ...defaults };
   for (const [k, x] of Object.entries(o)) {
     const name = field ? `${field}.${k}` : k;
-    if (!(k in checks)) throw new Invalid({ code: 'state_unknown_field', details: { field: name } });
+    if (!Object.hasOwn(checks, k)) throw new Invalid({ code: 'state_unknown_field', details: { field: name } });
     if (x !== undefined) out[k as keyof T] = checks[k as keyof T](x, name);
   }
   return out;
