@@ -48,6 +48,50 @@ describe('examples/fit-csv.mjs on the built package', () => {
     expect(Math.abs(r.statistics.meanError * 1000 - paper.paper.mean_error_um.rigid)).toBeLessThanOrEqual(0.05);
   });
 
+  it('names the worst point by its ID', () => {
+    const r = JSON.parse(execFileSync('node', [script, fileA, fileB], { encoding: 'utf8' }));
+    const byD = Object.entries(r.residuals as Record<string, { d: number }>).sort((p, q) => q[1].d - p[1].d);
+    expect(r.statistics.worstPoint).toBe(byD[0][0]);
+    expect(paper.ids).toContain(r.statistics.worstPoint);
+  });
+
+  it('fits a fixed scale given with a decimal comma, and leaves excluded points out', () => {
+    const out = execFileSync('node', [script, fileA, fileB, '--fixed-scale', '1,0000129', '--exclude', `${paper.ids[0]},${paper.ids[1]}`], { encoding: 'utf8' });
+    const r = JSON.parse(out);
+    expect(r).toMatchObject({ model: 'fixed_scale', fixedScale: 1.0000129, excluded: paper.ids.slice(0, 2) });
+    expect(r.parameters.scale).toBe(1.0000129);
+    expect(r.statistics.count).toBe(7);
+    expect(r.residuals[paper.ids[0]].inFit).toBe(false);
+  });
+
+  it.each([
+    [['--fixed-scale', '0x1'], 2, /^error \(value_hex_number\): --fixed-scale: "0x1" is not a decimal number/],
+    [['--exclude', 'nope'], 2, /^error: --exclude: no common point has the ID nope\n$/],
+    [['--frobnicate'], 2, /^error: unknown option --frobnicate$/m],
+  ])('refuses the arguments %j in one line', (extra, status, message) => {
+    const r = spawnSync('node', [script, fileA, fileB, ...extra], { encoding: 'utf8' });
+    expect(r.status).toBe(status);
+    expect(r.stderr).toMatch(message);
+    expect(r.stderr).not.toMatch(/\n\s+at /);
+  });
+
+  it('reports a missing file in one line, without a stack trace', () => {
+    const r = spawnSync('node', [script, fileA, join(dir, 'missing.csv')], { encoding: 'utf8' });
+    expect(r.status).toBe(1);
+    expect(r.stderr).toBe(`error: cannot read ${join(dir, 'missing.csv')}: no such file\n`);
+  });
+
+  it('reads a UTF-16 file and refuses a PNG by name', () => {
+    const utf16 = join(dir, 'b16.csv');
+    writeFileSync(utf16, Buffer.from(`\uFEFF${csv(paper.b)}`, 'utf16le'));
+    expect(JSON.parse(execFileSync('node', [script, fileA, utf16], { encoding: 'utf8' })).statistics.count).toBe(9);
+    const png = join(dir, 'b.png');
+    writeFileSync(png, Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13]));
+    const r = spawnSync('node', [script, fileA, png], { encoding: 'utf8' });
+    expect(r.status).toBe(1);
+    expect(r.stderr).toBe(`error (binary_file): ${png}: the file is in PNG format, not a point list; export the points as CSV or text\n`);
+  });
+
   it('reports a typed error and exits with 1', () => {
     const other = file('c.csv', csv(paper.b).replace(/^(\d)/gm, 'Q$1'));
     const r = spawnSync('node', [script, fileA, other], { encoding: 'utf8' });
@@ -64,7 +108,7 @@ describe('the package', () => {
     const types = readFileSync(join(lib, pkg.types), 'utf8');
     // Node's ES module resolution needs the extension on every relative import.
     expect(types.match(/from '\.[^']*'/g)?.every((m) => m.endsWith(".js'"))).toBe(true);
-    for (const name of ['parsePoints', 'parseBars', 'pairPoints', 'coordinates', 'fit', 'applyTransform', 'invert', 'describeTransform', 'checkBars', 'compareMethods', 'score', 'ProcrustesError', 'FitReport']) {
+    for (const name of ['parsePoints', 'parseBars', 'pairPoints', 'coordinates', 'fit', 'applyTransform', 'invert', 'describeTransform', 'checkBars', 'compareMethods', 'score', 'ProcrustesError', 'FitReport', 'parseNumber', 'decodeFile', 'csvCell', 'csvRow', 'pointsCsv', 'warningMessage', 'ParseNote']) {
       expect(types).toContain(name);
     }
   });

@@ -5,6 +5,17 @@
  * IDs and header); throws ProcrustesError naming the line and column. */
 export { parsePoints } from './parse';
 
+/** Reads one number typed in a form field with the point lists' grammar; throws ProcrustesError
+ * (codes `value_*`) without a line or column. */
+export { parseNumber } from './number';
+
+/** The text of an opened file (UTF-8, UTF-16 with or without BOM); refuses binary files by name. */
+export { decodeFile } from './decode';
+
+/** CSV export cells with spreadsheet formulas neutralised, rows, and point lists that parsePoints
+ * reads back exactly. */
+export { csvCell, csvRow, pointsCsv } from './csv';
+
 /** Parses scale-bar ends: one point per end (bar1-a, bar1-b) or one row of six coordinates per bar. */
 export { parseBars } from './bars';
 
@@ -19,6 +30,9 @@ export { fit, applyTransform, invert, describeTransform, score, DEFAULT_DIAGNOST
 /** Every failure the user can act on: `code` for programs, `details` with the figures, English `message`. */
 export { ProcrustesError } from './errors';
 
+/** English text of a ParsedList note or a solver warning: `warningMessage(note.code, note.details)`. */
+export { warningMessage } from './messages';
+
 /** Compares the fitted models and external results on the same common points. */
 export { compareMethods } from './compare';
 
@@ -28,7 +42,7 @@ export { checkBars } from './scale-bars';
 /** Data shapes of the solver: options, reports, statistics, transforms. */
 export type { FitOptions, FitReport, Model, ScoreReport, Sigma, Statistics, TransformParams, TransformReport, Warning } from './types';
 /** A parsed point list and its points. */
-export type { ParsedList, ParsedPoint, Separator } from './parse';
+export type { ParsedList, ParsedPoint, ParseNote, Separator } from './parse';
 /** The common points of two lists, and the points only one list has. */
 export type { Pairing } from './pairing';
 /** A scale bar's two ends, measured in B. */
