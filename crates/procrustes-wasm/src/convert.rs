@@ -5,7 +5,7 @@
 //! exact and cheap, and the TypeScript side writes every message from its catalogues. That keeps
 //! Rust's float formatting (and the core's English `Display` texts) out of the wasm.
 
-use procrustes::{Axis, Error, Frame, Model, Warning};
+use procrustes::{Error, Model, Value, Warning};
 use wasm_bindgen::JsError;
 
 /// Views a flat x, y, z array as points.
@@ -54,156 +54,88 @@ fn json_string(s: &str) -> String {
     out
 }
 
-/// A float for the details: its bits as `"f64:…"`, or null for NaN and infinities.
+/// A float for the details: always its bits as `"f64:…"`, NaN and infinities included, so the
+/// user sees the value given (JSON has no NaN; a null once printed as "weight — is not allowed").
 pub(crate) fn json_number(x: f64) -> String {
-    if x.is_finite() {
-        format!("\"f64:{:016x}\"", x.to_bits())
-    } else {
-        "null".into()
-    }
+    format!("\"f64:{:016x}\"", x.to_bits())
 }
 
-fn frame(f: Frame) -> &'static str {
-    match f {
-        Frame::A => "\"A\"",
-        Frame::B => "\"B\"",
-    }
-}
-
-fn axis(a: Axis) -> &'static str {
-    match a {
-        Axis::X => "\"x\"",
-        Axis::Y => "\"y\"",
-        Axis::Z => "\"z\"",
-    }
-}
-
-/// Code and details (a JSON object) of an error. Point indices stay 0-based.
-fn error_parts(e: &Error) -> (&'static str, String) {
-    match e {
-        Error::TooFewPoints { found } => ("too_few_points", format!("{{\"found\":{found}}}")),
-        Error::TooFewUsedPoints { used } => ("too_few_used_points", format!("{{\"used\":{used}}}")),
-        Error::LengthMismatch { a, b } => ("length_mismatch", format!("{{\"a\":{a},\"b\":{b}}}")),
-        Error::WeightCountMismatch { weights, points } => (
-            "weight_count_mismatch",
-            format!("{{\"weights\":{weights},\"points\":{points}}}"),
-        ),
-        Error::NonFinite {
-            frame: f,
-            point,
-            axis: x,
-        } => (
-            "non_finite",
-            format!(
-                "{{\"frame\":{},\"point\":{point},\"axis\":{}}}",
-                frame(*f),
-                axis(*x)
-            ),
-        ),
-        Error::InvalidWeight { point, weight } => (
-            "invalid_weight",
-            format!("{{\"point\":{point},\"weight\":{}}}", json_number(*weight)),
-        ),
-        Error::AllWeightsZero => ("all_weights_zero", "{}".into()),
-        Error::InvalidScale { scale } => (
-            "invalid_scale",
-            format!("{{\"scale\":{}}}", json_number(*scale)),
-        ),
-        Error::Coincident { frame: f, point } => (
-            "coincident",
-            format!("{{\"frame\":{},\"point\":{point}}}", frame(*f)),
-        ),
-        Error::Collinear {
-            frame: f,
-            used,
-            ratio,
-        } => (
-            "collinear",
-            format!(
-                "{{\"frame\":{},\"used\":{used},\"ratio\":{}}}",
-                frame(*f),
-                json_number(*ratio)
-            ),
-        ),
-        Error::IndeterminateRotation => ("indeterminate_rotation", "{}".into()),
-        Error::Numerical { what } => ("numerical", format!("{{\"what\":{}}}", json_string(what))),
-        Error::InvalidNominalLength { length } => (
-            "invalid_nominal_length",
-            format!("{{\"length\":{}}}", json_number(*length)),
-        ),
-        Error::NonFiniteBarEnd { bar } => ("non_finite_bar_end", format!("{{\"bar\":{bar}}}")),
-        Error::NoBars => ("no_bars", "{}".into()),
-        Error::NoPoints => ("no_points", "{}".into()),
-        Error::Overflow => ("overflow", "{}".into()),
-        _ => ("other", "{}".into()),
-    }
+/// The core's named figures as JSON members, without braces. Indices stay 0-based: the
+/// TypeScript side names the point.
+fn members(details: &[(&'static str, Value)]) -> String {
+    let items: Vec<String> = details
+        .iter()
+        .map(|(name, v)| {
+            let v = match *v {
+                Value::Index(i) | Value::Count(i) => i.to_string(),
+                Value::Float(x) => json_number(x),
+                Value::Text(t) => json_string(t),
+            };
+            format!("{}:{v}", json_string(name))
+        })
+        .collect();
+    items.join(",")
 }
 
 pub(crate) fn error(e: &Error) -> JsError {
-    let (code, details) = error_parts(e);
-    JsError::new(&format!("{code}\t{details}"))
+    JsError::new(&format!("{}\t{{{}}}", e.code(), members(&e.details())))
 }
 
 /// A warning as a JSON object: `code` and the figures it carries.
 pub(crate) fn warning_json(w: &Warning) -> String {
-    let fields = match w {
-        Warning::Reflection { ratio } => {
-            format!("\"code\":\"reflection\",\"ratio\":{}", json_number(*ratio))
-        }
-        Warning::WeakGeometry {
-            frame: f,
-            conditioning,
-        } => format!(
-            "\"code\":\"weak_geometry\",\"frame\":{},\"conditioning\":{}",
-            frame(*f),
-            json_number(*conditioning)
-        ),
-        Warning::SmallSpread { frame: f, ratio } => format!(
-            "\"code\":\"small_spread\",\"frame\":{},\"ratio\":{}",
-            frame(*f),
-            json_number(*ratio)
-        ),
-        Warning::GimbalLock => "\"code\":\"gimbal_lock\"".into(),
-        Warning::LargeScale { ppm } => {
-            format!("\"code\":\"large_scale\",\"ppm\":{}", json_number(*ppm))
-        }
-        Warning::DuplicatePoint {
-            frame: f,
-            first,
-            second,
-        } => format!(
-            "\"code\":\"duplicate_point\",\"frame\":{},\"first\":{first},\"second\":{second}",
-            frame(*f)
-        ),
-        Warning::DiagnosticsSkipped { points, limit } => {
-            format!("\"code\":\"diagnostics_skipped\",\"points\":{points},\"limit\":{limit}")
-        }
-        _ => "\"code\":\"other\"".into(),
-    };
-    format!("{{{fields}}}")
+    let rest = members(&w.details());
+    let sep = if rest.is_empty() { "" } else { "," };
+    format!("{{\"code\":{}{sep}{rest}}}", json_string(w.code()))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use procrustes::{Axis, Frame};
+
+    fn parts(e: &Error) -> String {
+        format!("{}\t{{{}}}", e.code(), members(&e.details()))
+    }
 
     #[test]
     fn json_escapes_and_numbers() {
         assert_eq!(json_string("a\"b\\c\n"), "\"a\\\"b\\\\c\\u000a\"");
         assert_eq!(json_number(1.0), "\"f64:3ff0000000000000\"");
-        assert_eq!(json_number(f64::NAN), "null");
         assert_eq!(json_number(-2.5), "\"f64:c004000000000000\"");
+        assert_eq!(json_number(f64::INFINITY), "\"f64:7ff0000000000000\"");
+        assert_eq!(json_number(f64::NEG_INFINITY), "\"f64:fff0000000000000\"");
+        assert_eq!(
+            json_number(f64::NAN),
+            format!("\"f64:{:016x}\"", f64::NAN.to_bits())
+        );
     }
 
     #[test]
-    fn error_parts_keep_indices_zero_based() {
-        let (code, details) = error_parts(&Error::NonFinite {
+    fn errors_keep_indices_zero_based() {
+        let e = Error::NonFinite {
             frame: Frame::B,
             point: 7,
             axis: Axis::Y,
-        });
-        assert_eq!(code, "non_finite");
-        assert_eq!(details, "{\"frame\":\"B\",\"point\":7,\"axis\":\"y\"}");
+        };
+        assert_eq!(
+            parts(&e),
+            "non_finite\t{\"frame\":\"B\",\"point\":7,\"axis\":\"y\"}"
+        );
+        assert_eq!(parts(&Error::NoBars), "no_bars\t{}");
+    }
+
+    #[test]
+    fn a_nan_weight_crosses_as_its_bits_not_null() {
+        let e = Error::InvalidWeight {
+            point: 2,
+            weight: f64::NAN,
+        };
+        let text = parts(&e);
+        assert!(
+            text.starts_with("invalid_weight\t{\"point\":2,\"weight\":\"f64:7ff8"),
+            "{text}"
+        );
+        assert!(!text.contains("null"));
     }
 
     #[test]
@@ -221,6 +153,10 @@ mod tests {
         assert_eq!(
             r,
             "{\"code\":\"large_scale\",\"ppm\":\"f64:3ff0000000000000\"}"
+        );
+        assert_eq!(
+            warning_json(&Warning::GimbalLock),
+            "{\"code\":\"gimbal_lock\"}"
         );
     }
 }

@@ -26,22 +26,21 @@ impl Transform {
     /// A transform from S, R (9 numbers, row by row) and T (3 numbers).
     ///
     /// # Errors
-    /// Arrays of the wrong length or non-finite values.
+    /// Arrays of the wrong length, and whatever [`Similarity::try_new`] refuses: a scale that is
+    /// not a finite positive factor, non-finite elements, a rotation that is not orthonormal or
+    /// is a reflection.
     #[wasm_bindgen(constructor)]
     pub fn new(scale: f64, rotation: &[f64], translation: &[f64]) -> Result<Transform, JsError> {
-        let ok = rotation.len() == 9
-            && translation.len() == 3
-            && scale.is_finite()
-            && rotation.iter().chain(translation).all(|x| x.is_finite());
-        if !ok {
+        let (Ok(r), Ok(t)) = (
+            <&[f64; 9]>::try_from(rotation),
+            <[f64; 3]>::try_from(translation),
+        ) else {
             return Err(JsError::new("transform\t{}"));
-        }
-        let r = procrustes::nalgebra::Matrix3::from_row_slice(rotation);
-        Ok(Transform(Similarity::new(
-            scale,
-            r,
-            [translation[0], translation[1], translation[2]],
-        )))
+        };
+        let r = procrustes::nalgebra::Matrix3::from_row_slice(r);
+        Similarity::try_new(scale, r, t)
+            .map(Transform)
+            .map_err(|e| error(&e))
     }
 
     /// S.

@@ -1,9 +1,13 @@
 //! The errors a fit, a transform or a scale-bar check can return.
 //!
 //! Every message names the point (1-based, in input order) or the bar where there is one, so a
-//! user can find the offending row.
+//! user can find the offending row. The texts come from the message catalogue (see
+//! [`crate::message`]); [`Error::code`] and [`Error::details`] are what a user interface needs
+//! to write them in another language.
 
 use core::fmt;
+
+use crate::message::{self, Details, Value};
 
 /// One of the two frames of a station move: `B → A`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -99,6 +103,17 @@ pub enum Error {
         /// Spread of the points off the line, against the spread along it.
         ratio: f64,
     },
+    /// The points are not collinear in a frame, but so nearly that the cross-covariance of the
+    /// two lists does not fix the rotation about their line (the off-line spread is lost in the
+    /// measurement noise).
+    NearlyCollinear {
+        /// The frame with the weaker geometry.
+        frame: Frame,
+        /// Number of points used.
+        used: usize,
+        /// Spread of the points off the line, against the spread along it.
+        ratio: f64,
+    },
     /// Each frame has a usable spread, but their cross-covariance does not fix a rotation, so the
     /// two lists cannot hold the same points.
     IndeterminateRotation,
@@ -123,97 +138,140 @@ pub enum Error {
     NoPoints,
     /// The coordinates are finite but so large that their squares overflow.
     Overflow,
+    /// A given transform's scale is not a finite number in
+    /// [`MIN_SCALE`](crate::similarity::MIN_SCALE)`..=`[`MAX_SCALE`](crate::similarity::MAX_SCALE).
+    TransformScale {
+        /// The scale given.
+        scale: f64,
+    },
+    /// A given transform's rotation or translation has a NaN or infinite element.
+    NonFiniteTransform,
+    /// A given rotation matrix is not orthonormal to within
+    /// [`ORTHONORMAL_TOLERANCE`](crate::similarity::ORTHONORMAL_TOLERANCE).
+    NotOrthonormal {
+        /// `max |RᵀR − I|`.
+        deviation: f64,
+    },
+    /// A given rotation matrix is orthonormal but a reflection, `det R = −1`.
+    ReflectionMatrix {
+        /// `det R`.
+        determinant: f64,
+    },
+}
+
+impl Frame {
+    /// `"A"` or `"B"`, as the messages show it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Frame::A => "A",
+            Frame::B => "B",
+        }
+    }
+}
+
+impl Axis {
+    /// `"x"`, `"y"` or `"z"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Axis::X => "x",
+            Axis::Y => "y",
+            Axis::Z => "z",
+        }
+    }
 }
 
 impl fmt::Display for Frame {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Frame::A => "frame A",
-            Frame::B => "frame B",
-        })
+        write!(f, "frame {}", self.name())
     }
 }
 
 impl fmt::Display for Axis {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Axis::X => "x",
-            Axis::Y => "y",
-            Axis::Z => "z",
-        })
+        f.write_str(self.name())
     }
 }
 
+impl Error {
+    /// The machine-readable code; the message catalogue's key is `error.<code>`.
+    pub fn code(&self) -> &'static str {
+        match self {
+            Error::TooFewPoints { .. } => "too_few_points",
+            Error::TooFewUsedPoints { .. } => "too_few_used_points",
+            Error::LengthMismatch { .. } => "length_mismatch",
+            Error::WeightCountMismatch { .. } => "weight_count_mismatch",
+            Error::NonFinite { .. } => "non_finite",
+            Error::InvalidWeight { .. } => "invalid_weight",
+            Error::AllWeightsZero => "all_weights_zero",
+            Error::InvalidScale { .. } => "invalid_scale",
+            Error::Coincident { .. } => "coincident",
+            Error::Collinear { .. } => "collinear",
+            Error::NearlyCollinear { .. } => "nearly_collinear",
+            Error::IndeterminateRotation => "indeterminate_rotation",
+            Error::Numerical { .. } => "numerical",
+            Error::InvalidNominalLength { .. } => "invalid_nominal_length",
+            Error::NonFiniteBarEnd { .. } => "non_finite_bar_end",
+            Error::NoBars => "no_bars",
+            Error::NoPoints => "no_points",
+            Error::Overflow => "overflow",
+            Error::TransformScale { .. } => "transform_scale",
+            Error::NonFiniteTransform => "non_finite_transform",
+            Error::NotOrthonormal { .. } => "not_orthonormal",
+            Error::ReflectionMatrix { .. } => "reflection_matrix",
+        }
+    }
+
+    /// The figures the message shows, by name. Indices stay 0-based ([`Value::Index`]).
+    pub fn details(&self) -> Details {
+        use Value::{Count, Float, Index, Text};
+        match *self {
+            Error::TooFewPoints { found } => vec![("found", Count(found))],
+            Error::TooFewUsedPoints { used } => vec![("used", Count(used))],
+            Error::LengthMismatch { a, b } => vec![("a", Count(a)), ("b", Count(b))],
+            Error::WeightCountMismatch { weights, points } => {
+                vec![("weights", Count(weights)), ("points", Count(points))]
+            }
+            Error::NonFinite { frame, point, axis } => vec![
+                ("frame", Text(frame.name())),
+                ("point", Index(point)),
+                ("axis", Text(axis.name())),
+            ],
+            Error::InvalidWeight { point, weight } => {
+                vec![("point", Index(point)), ("weight", Float(weight))]
+            }
+            Error::InvalidScale { scale } | Error::TransformScale { scale } => {
+                vec![("scale", Float(scale))]
+            }
+            Error::Coincident { frame, point } => {
+                vec![("frame", Text(frame.name())), ("point", Index(point))]
+            }
+            Error::Collinear { frame, used, ratio }
+            | Error::NearlyCollinear { frame, used, ratio } => {
+                vec![
+                    ("frame", Text(frame.name())),
+                    ("used", Count(used)),
+                    ("ratio", Float(ratio)),
+                ]
+            }
+            Error::Numerical { what } => vec![("what", Text(what))],
+            Error::InvalidNominalLength { length } => vec![("length", Float(length))],
+            Error::NonFiniteBarEnd { bar } => vec![("bar", Index(bar))],
+            Error::NotOrthonormal { deviation } => vec![("deviation", Float(deviation))],
+            Error::ReflectionMatrix { determinant } => vec![("determinant", Float(determinant))],
+            Error::AllWeightsZero
+            | Error::IndeterminateRotation
+            | Error::NoBars
+            | Error::NoPoints
+            | Error::Overflow
+            | Error::NonFiniteTransform => vec![],
+        }
+    }
+}
+
+/// The text of `error.<code>` in web/src/lib/catalogue/en.json, filled from [`Error::details`].
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Error::TooFewPoints { found } => write!(
-                f,
-                "a fit needs at least 3 common points, but {found} were given"
-            ),
-            Error::TooFewUsedPoints { used } => write!(
-                f,
-                "a fit needs at least 3 points in the fit, but only {used} have a non-zero weight"
-            ),
-            Error::LengthMismatch { a, b } => write!(
-                f,
-                "frame A has {a} points and frame B has {b}; each common point needs both"
-            ),
-            Error::WeightCountMismatch { weights, points } => {
-                write!(f, "{weights} weights were given for {points} common points")
-            }
-            Error::NonFinite { frame, point, axis } => write!(
-                f,
-                "point {} in {frame}: the {axis} coordinate is not a finite number",
-                point + 1
-            ),
-            Error::InvalidWeight { point, weight } => write!(
-                f,
-                "point {}: weight {weight} is not allowed; weights must be finite and ≥ 0",
-                point + 1
-            ),
-            Error::AllWeightsZero => {
-                f.write_str("every weight is zero, so no point is left in the fit")
-            }
-            Error::InvalidScale { scale } => write!(
-                f,
-                "fixed scale {scale} is not allowed; it must be a positive finite factor"
-            ),
-            Error::Coincident { frame, point } => write!(
-                f,
-                "all points in the fit coincide with point {} in {frame}; a rotation needs \
-                 points spread in space",
-                point + 1
-            ),
-            Error::Collinear { frame, used, ratio } => write!(
-                f,
-                "the {used} points in the fit lie on one line in {frame} (off-line spread \
-                 {ratio:.1e} of the spread along it), so the rotation about that line is \
-                 undetermined; add a point off the line"
-            ),
-            Error::IndeterminateRotation => f.write_str(
-                "the two point lists do not determine a rotation; check that row i of each \
-                 list is the same physical point",
-            ),
-            Error::Numerical { what } => write!(
-                f,
-                "internal numerical check failed ({what}); the result is withheld"
-            ),
-            Error::InvalidNominalLength { length } => write!(
-                f,
-                "nominal bar length {length} is not allowed; it must be positive and finite"
-            ),
-            Error::NonFiniteBarEnd { bar } => write!(
-                f,
-                "scale bar {}: an end coordinate is not a finite number",
-                bar + 1
-            ),
-            Error::NoBars => f.write_str("no scale bar was given"),
-            Error::NoPoints => f.write_str("no point was given"),
-            Error::Overflow => f.write_str(
-                "the coordinates are too large to square without overflow; rescale them",
-            ),
-        }
+        message::write(f, "error", self.code(), &self.details())
     }
 }
 
@@ -256,6 +314,101 @@ mod tests {
             weight: -1.0,
         };
         assert!(w.to_string().starts_with("point 1: weight -1"));
+        assert_eq!(
+            Error::NotOrthonormal { deviation: 0.25 }.to_string(),
+            "the rotation matrix is not orthonormal: max |RᵀR − I| is 0.250, more than the \
+             tolerance of 1e-9"
+        );
+    }
+
+    /// One of every variant; the match without a wildcard fails to compile when one is added.
+    fn every_error() -> Vec<Error> {
+        let all = vec![
+            Error::TooFewPoints { found: 1 },
+            Error::TooFewUsedPoints { used: 2 },
+            Error::LengthMismatch { a: 1, b: 3 },
+            Error::WeightCountMismatch {
+                weights: 1,
+                points: 4,
+            },
+            Error::NonFinite {
+                frame: Frame::A,
+                point: 0,
+                axis: Axis::X,
+            },
+            Error::InvalidWeight {
+                point: 1,
+                weight: f64::NAN,
+            },
+            Error::AllWeightsZero,
+            Error::InvalidScale { scale: -1.0 },
+            Error::Coincident {
+                frame: Frame::B,
+                point: 2,
+            },
+            Error::Collinear {
+                frame: Frame::A,
+                used: 4,
+                ratio: 1e-9,
+            },
+            Error::NearlyCollinear {
+                frame: Frame::B,
+                used: 5,
+                ratio: 1e-6,
+            },
+            Error::IndeterminateRotation,
+            Error::Numerical { what: "SVD" },
+            Error::InvalidNominalLength { length: 0.0 },
+            Error::NonFiniteBarEnd { bar: 0 },
+            Error::NoBars,
+            Error::NoPoints,
+            Error::Overflow,
+            Error::TransformScale { scale: 0.0 },
+            Error::NonFiniteTransform,
+            Error::NotOrthonormal { deviation: 1.0 },
+            Error::ReflectionMatrix { determinant: -1.0 },
+        ];
+        for e in &all {
+            match e {
+                Error::TooFewPoints { .. }
+                | Error::TooFewUsedPoints { .. }
+                | Error::LengthMismatch { .. }
+                | Error::WeightCountMismatch { .. }
+                | Error::NonFinite { .. }
+                | Error::InvalidWeight { .. }
+                | Error::AllWeightsZero
+                | Error::InvalidScale { .. }
+                | Error::Coincident { .. }
+                | Error::Collinear { .. }
+                | Error::NearlyCollinear { .. }
+                | Error::IndeterminateRotation
+                | Error::Numerical { .. }
+                | Error::InvalidNominalLength { .. }
+                | Error::NonFiniteBarEnd { .. }
+                | Error::NoBars
+                | Error::NoPoints
+                | Error::Overflow
+                | Error::TransformScale { .. }
+                | Error::NonFiniteTransform
+                | Error::NotOrthonormal { .. }
+                | Error::ReflectionMatrix { .. } => {}
+            }
+        }
+        all
+    }
+
+    #[test]
+    fn every_error_code_has_a_catalogue_entry_whose_placeholders_are_filled() {
+        let mut codes: Vec<&str> = every_error().iter().map(Error::code).collect();
+        codes.sort();
+        codes.dedup();
+        assert_eq!(codes.len(), every_error().len(), "codes must be distinct");
+        for e in every_error() {
+            let key = format!("error.{}", e.code());
+            assert!(message::template(&key).is_some(), "{key} is not in en.json");
+            let text = e.to_string();
+            assert!(!text.contains('{') && !text.contains('#'), "{key}: {text}");
+        }
     }
 
     #[test]

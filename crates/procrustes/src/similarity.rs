@@ -28,14 +28,61 @@ pub struct Similarity {
     pub translation: Vector3<f64>,
 }
 
+/// Smallest scale [`Similarity::try_new`] accepts. With S in `MIN_SCALE..=MAX_SCALE`, S, 1/S, S²
+/// and 1/S² are all normal finite doubles, so the transform, its inverse and the squared terms of
+/// the statistics neither overflow nor lose digits to subnormals; no instrument needs more.
+pub const MIN_SCALE: f64 = 1e-150;
+/// Largest scale [`Similarity::try_new`] accepts.
+pub const MAX_SCALE: f64 = 1e150;
+/// Largest `max |RᵀR − I|` of a rotation [`Similarity::try_new`] accepts: a matrix typed or
+/// exported to 10 significant digits passes, one with a wrong element does not.
+pub const ORTHONORMAL_TOLERANCE: f64 = 1e-9;
+
 impl Similarity {
-    /// Builds a transform from its parts.
+    /// Builds a transform from its parts, unchecked; see [`Similarity::try_new`] for input from
+    /// a user.
     pub fn new(scale: f64, rotation: Matrix3<f64>, translation: [f64; 3]) -> Similarity {
         Similarity {
             scale,
             rotation,
             translation: Vector3::from(translation),
         }
+    }
+
+    /// Builds a transform from parts given by a user, after checking them.
+    ///
+    /// ```
+    /// use procrustes::{nalgebra::Matrix3, Error, Similarity};
+    /// assert!(Similarity::try_new(1.0, Matrix3::identity(), [1.0, 2.0, 3.0]).is_ok());
+    /// let e = Similarity::try_new(1.0, Matrix3::identity() * 2.0, [0.0; 3]).unwrap_err();
+    /// assert!(matches!(e, Error::NotOrthonormal { deviation } if deviation == 3.0));
+    /// ```
+    ///
+    /// # Errors
+    /// - [`Error::TransformScale`] unless S is finite and in [`MIN_SCALE`]`..=`[`MAX_SCALE`];
+    /// - [`Error::NonFiniteTransform`] for a NaN or infinite element of R or T;
+    /// - [`Error::NotOrthonormal`] when `max |RᵀR − I|` exceeds [`ORTHONORMAL_TOLERANCE`];
+    /// - [`Error::ReflectionMatrix`] when R is orthonormal but `det R < 0`.
+    pub fn try_new(
+        scale: f64,
+        rotation: Matrix3<f64>,
+        translation: [f64; 3],
+    ) -> Result<Similarity, Error> {
+        if !(MIN_SCALE..=MAX_SCALE).contains(&scale) {
+            return Err(Error::TransformScale { scale });
+        }
+        if !rotation.iter().chain(&translation).all(|x| x.is_finite()) {
+            return Err(Error::NonFiniteTransform);
+        }
+        let deviation = (rotation.transpose() * rotation - Matrix3::identity()).amax();
+        if !(deviation <= ORTHONORMAL_TOLERANCE) {
+            return Err(Error::NotOrthonormal { deviation });
+        }
+        let determinant = rotation.determinant();
+        if determinant < 0.0 {
+            return Err(Error::ReflectionMatrix { determinant });
+        }
+        Ok(Similarity::new(scale, rotation, translation))
     }
 
     /// The identity transform.
@@ -158,6 +205,47 @@ mod tests {
             t.apply_all(&[[1.0, 2.0, 3.0]]).unwrap(),
             vec![t.apply([1.0, 2.0, 3.0])]
         );
+    }
+
+    #[test]
+    fn try_new_refuses_what_is_not_a_similarity() {
+        let r = sample().rotation;
+        assert_eq!(
+            Similarity::try_new(0.99995, r, [1.0; 3]).map(|t| t.rotation),
+            Ok(r)
+        );
+        for s in [0.0, -1.0, 1e-320, 1e-151, 1e151, f64::NAN, f64::INFINITY] {
+            assert!(
+                matches!(
+                    Similarity::try_new(s, r, [0.0; 3]),
+                    Err(Error::TransformScale { .. })
+                ),
+                "{s}"
+            );
+        }
+        let ones = Matrix3::repeat(1.0);
+        assert_eq!(
+            Similarity::try_new(1.0, ones, [0.0; 3]),
+            Err(Error::NotOrthonormal { deviation: 3.0 })
+        );
+        let mirror = Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, -1.0)) * r;
+        assert!(matches!(
+            Similarity::try_new(1.0, mirror, [0.0; 3]),
+            Err(Error::ReflectionMatrix { determinant }) if (determinant + 1.0).abs() < 1e-12
+        ));
+        assert_eq!(
+            Similarity::try_new(1.0, r, [0.0, f64::NAN, 0.0]),
+            Err(Error::NonFiniteTransform)
+        );
+        // Ten significant digits, as a user might paste them, pass.
+        let typed = r.map(|x| (x * 1e10).round() / 1e10);
+        assert!(Similarity::try_new(1.0, typed, [0.0; 3]).is_ok());
+        let mut off = r;
+        off[(0, 1)] += 1e-6;
+        assert!(matches!(
+            Similarity::try_new(1.0, off, [0.0; 3]),
+            Err(Error::NotOrthonormal { deviation }) if deviation > 1e-7
+        ));
     }
 
     #[test]

@@ -2,6 +2,7 @@
 
 use core::fmt;
 
+use crate::message::{self, Details, Value};
 use crate::Frame;
 
 /// A warning attached to a fit. Indices are 0-based in the fields and 1-based in the text.
@@ -64,77 +65,64 @@ pub const SMALL_SPREAD_RATIO: f64 = 1e8;
 /// |scale − 1| above which [`Warning::LargeScale`] is given, in ppm.
 pub const LARGE_SCALE_PPM: f64 = 1000.0;
 
-/// A number to 3 significant digits, in exponent form when very large or small.
-struct Sig(f64);
-
-impl fmt::Display for Sig {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let x = self.0;
-        let mag = x.abs();
-        if !(1e-3..1e6).contains(&mag) {
-            return if x == 0.0 {
-                f.write_str("0")
-            } else {
-                write!(f, "{x:.2e}")
-            };
-        }
-        let decimals = (2 - mag.log10().floor() as i32).max(0) as usize;
-        write!(f, "{x:.decimals$}")
-    }
-}
-
-impl fmt::Display for Warning {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl Warning {
+    /// The machine-readable code; the message catalogue's key is `warning.<code>`.
+    pub fn code(&self) -> &'static str {
         match self {
-            Warning::Reflection { ratio } => write!(
-                f,
-                "the best unconstrained fit is a mirror image ({}× smaller squared \
-                 residuals than the best rotation): the frames may have opposite handedness, or a \
-                 coordinate may have the wrong sign; the result shown is the best proper rotation",
-                Sig(*ratio)
-            ),
+            Warning::Reflection { .. } => "reflection",
+            Warning::WeakGeometry { .. } => "weak_geometry",
+            Warning::SmallSpread { .. } => "small_spread",
+            Warning::GimbalLock => "gimbal_lock",
+            Warning::LargeScale { .. } => "large_scale",
+            Warning::DuplicatePoint { .. } => "duplicate_point",
+            Warning::DiagnosticsSkipped { .. } => "diagnostics_skipped",
+        }
+    }
+
+    /// The figures the message shows, by name. Indices stay 0-based ([`Value::Index`]).
+    pub fn details(&self) -> Details {
+        use Value::{Count, Float, Index, Text};
+        match *self {
+            Warning::Reflection { ratio } => vec![("ratio", Float(ratio))],
             Warning::WeakGeometry {
                 frame,
                 conditioning,
-            } => write!(
-                f,
-                "the points are nearly collinear in {frame} (spread along the line \
-                 {}× the spread off it): the rotation about that line is weakly determined",
-                Sig(*conditioning)
-            ),
-            Warning::SmallSpread { frame, ratio } => write!(
-                f,
-                "in {frame} the coordinates are {}× the points' spread, leaving about {:.0} of \
-                 16 significant digits for the spread",
-                Sig(*ratio),
-                (16.0 - ratio.log10()).max(0.0)
-            ),
-            Warning::GimbalLock => f.write_str(
-                "εY is ±90° (gimbal lock): εX and εZ cannot be separated, so εX is shown as 0 \
-                 and their σ are not given",
-            ),
-            Warning::LargeScale { ppm } => write!(
-                f,
-                "the scale differs from 1 by {} ppm: check that both frames use the same length \
-                 unit",
-                Sig(*ppm)
-            ),
+            } => vec![
+                ("frame", Text(frame.name())),
+                ("conditioning", Float(conditioning)),
+            ],
+            Warning::SmallSpread { frame, ratio } => vec![
+                ("frame", Text(frame.name())),
+                ("ratio", Float(ratio)),
+                // Of the 16 significant digits of a double, what the spread keeps.
+                (
+                    "digits",
+                    Count((16.0 - ratio.log10()).clamp(0.0, 16.0).round() as usize),
+                ),
+            ],
+            Warning::GimbalLock => vec![],
+            Warning::LargeScale { ppm } => vec![("ppm", Float(ppm))],
             Warning::DuplicatePoint {
                 frame,
                 first,
                 second,
-            } => write!(
-                f,
-                "points {} and {} have identical coordinates in {frame}; is a row repeated?",
-                first + 1,
-                second + 1
-            ),
-            Warning::DiagnosticsSkipped { points, limit } => write!(
-                f,
-                "leave-one-out residuals and the duplicate check were skipped: {points} points \
-                 is over the limit of {limit}"
-            ),
+            } => vec![
+                ("frame", Text(frame.name())),
+                ("first", Index(first)),
+                ("second", Index(second)),
+            ],
+            Warning::DiagnosticsSkipped { points, limit } => {
+                vec![("points", Count(points)), ("limit", Count(limit))]
+            }
         }
+    }
+}
+
+/// The text of `warning.<code>` in web/src/lib/catalogue/en.json, filled from
+/// [`Warning::details`].
+impl fmt::Display for Warning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        message::write(f, "warning", self.code(), &self.details())
     }
 }
 
@@ -151,7 +139,7 @@ mod tests {
         };
         assert_eq!(
             d.to_string(),
-            "points 1 and 5 have identical coordinates in frame A; is a row repeated?"
+            "Points 1 and 5 have identical coordinates in frame A; is a row repeated?"
         );
         let s = Warning::SmallSpread {
             frame: Frame::B,
@@ -164,7 +152,48 @@ mod tests {
         assert!(Warning::LargeScale { ppm: 2.5e7 }
             .to_string()
             .contains("2.50e7 ppm"));
-        assert_eq!(Sig(0.012345).to_string(), "0.0123");
-        assert_eq!(Sig(123.456).to_string(), "123");
+    }
+
+    #[test]
+    fn every_warning_code_has_a_catalogue_entry_whose_placeholders_are_filled() {
+        let all = [
+            Warning::Reflection { ratio: 1e3 },
+            Warning::WeakGeometry {
+                frame: Frame::A,
+                conditioning: 500.0,
+            },
+            Warning::SmallSpread {
+                frame: Frame::B,
+                ratio: 1e9,
+            },
+            Warning::GimbalLock,
+            Warning::LargeScale { ppm: 1e6 },
+            Warning::DuplicatePoint {
+                frame: Frame::A,
+                first: 0,
+                second: 1,
+            },
+            Warning::DiagnosticsSkipped {
+                points: 1,
+                limit: 0,
+            },
+        ];
+        for w in &all {
+            // No wildcard: a new variant must be added to the list above.
+            match w {
+                Warning::Reflection { .. }
+                | Warning::WeakGeometry { .. }
+                | Warning::SmallSpread { .. }
+                | Warning::GimbalLock
+                | Warning::LargeScale { .. }
+                | Warning::DuplicatePoint { .. }
+                | Warning::DiagnosticsSkipped { .. } => {}
+            }
+            let key = format!("warning.{}", w.code());
+            assert!(message::template(&key).is_some(), "{key} is not in en.json");
+            let text = w.to_string();
+            assert!(!text.contains('{') && !text.contains('#'), "{key}: {text}");
+        }
+        assert!(all[6].to_string().contains("1 point is over"), "{}", all[6]);
     }
 }
