@@ -22,7 +22,7 @@ pub(crate) fn descending([a, b, c]: [f64; 3]) -> [f64; 3] {
 }
 
 /// Standard deviations of the used points along their three principal axes, largest first.
-fn principal_spreads(cov: &Matrix3<f64>, weight: f64) -> Result<[f64; 3], Error> {
+pub(crate) fn principal_spreads(cov: &Matrix3<f64>, weight: f64) -> Result<[f64; 3], Error> {
     let eig = SymmetricEigen::try_new(cov / weight, f64::EPSILON, 200).ok_or(Error::Numerical {
         what: "eigen-decomposition of the point spread did not converge",
     })?;

@@ -70,7 +70,36 @@ impl Sums {
 /// Index pairs of the upper triangle of a symmetric 3×3 matrix, row by row.
 const UPPER: [(usize, usize); 6] = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
 
-/// Validates the input and accumulates the moments in one pass.
+/// The weighted centroids of both frames, summed relative to point `first` (so that large
+/// offsets do not swamp the sums), rounded to doubles: the shift origins of the second pass.
+/// Weights are validated by the caller's pass; here an invalid one only spoils the origin, which
+/// that pass then reports.
+fn centroids(
+    a: &[[f64; 3]],
+    b: &[[f64; 3]],
+    weights: Option<&[f64]>,
+    first: usize,
+) -> (Vector3<f64>, Vector3<f64>) {
+    let (pa, pb) = (a[first], b[first]);
+    let (mut sw, mut sa, mut sb) = (0.0, [0.0; 3], [0.0; 3]);
+    for (i, (qa, qb)) in a.iter().zip(b).enumerate().skip(first) {
+        let w = weights.map_or(1.0, |ws| ws[i]);
+        if w > 0.0 {
+            sw += w;
+            for k in 0..3 {
+                sa[k] += w * (qa[k] - pa[k]);
+                sb[k] += w * (qb[k] - pb[k]);
+            }
+        }
+    }
+    let mean = |p: [f64; 3], s: [f64; 3]| {
+        Vector3::new(p[0] + s[0] / sw, p[1] + s[1] / sw, p[2] + s[2] / sw)
+    };
+    (mean(pa, sa), mean(pb, sb))
+}
+
+/// Validates the input and accumulates the moments in two passes: the centroids first, then the
+/// sums of products about them.
 ///
 /// Coordinates are checked through the sums: a NaN or infinite coordinate of a used point makes
 /// them non-finite, and only then are the points scanned to name it. Points with weight 0 are
@@ -103,7 +132,7 @@ pub(crate) fn accumulate(
         }
     }
     let (oa, ob) = match first {
-        Some(i) => (Vector3::from(a[i]), Vector3::from(b[i])),
+        Some(i) => centroids(a, b, weights, i),
         None => (Vector3::zeros(), Vector3::zeros()),
     };
     // Plain scalar sums: Σw, Σw·a, Σw·b, Σw·a·bᵀ, and the upper triangles of Σw·a·aᵀ and Σw·b·bᵀ.
