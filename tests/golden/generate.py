@@ -14,6 +14,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(__file__))
 import jsonfmt  # noqa: E402
+from highprec import horn_mp, to_float  # noqa: E402
 
 ARCSEC = 180 * 3600 / math.pi
 
@@ -187,10 +188,14 @@ def stats(e, include):
     }
 
 
-def solve_case(case):
+def solve_case(case, solver=None):
+    """Every expected figure of a case. `solver` defaults to the double-precision Horn fit; the
+    50-digit one (highprec.horn_mp) returns mpf values, and the arithmetic below then stays in
+    mpf until the figures are rounded to doubles at the end."""
+    solver = solver or horn
     a, b, model = case['a'], case['b'], case['model']
     w = case['weights'] or [1.0] * len(a)
-    scale, r, t = horn(a, b, w, model)
+    scale, r, t = solver(a, b, w, model)
     moved = [add(mul(scale, matvec(r, p)), t) for p in b]
     e = [sub(moved[i], a[i]) for i in range(len(a))]
     used = [x > 0 for x in w]
@@ -205,9 +210,9 @@ def solve_case(case):
             continue
         wi = w[:]
         wi[i] = 0.0
-        si, ri, ti = horn(a, b, wi, model)
+        si, ri, ti = solver(a, b, wi, model)
         loo.append(norm(sub(add(mul(si, matvec(ri, b[i])), ti), a[i])))
-    return {
+    return to_float({
         'scale': scale,
         'rotation': r,
         'translation': t,
@@ -219,12 +224,13 @@ def solve_case(case):
         'redundancy': redundancy,
         'sigma0': sigma0,
         'leave_one_out': loo,
-        'sigma': sigmas(a, b, w, model, scale, r, t, sigma0),
-    }
+        'sigma': sigmas(a, b, w, model, *to_float([scale, r, t, sigma0])),
+    })
 
 
 def make(name, description, truth, n, rng, *, spread, offset=(0, 0, 0), noise=0.0, model=None,
-         weights=None, bump=None, mirror=False, units='mm', warnings=(), tol):
+         weights=None, bump=None, mirror=False, units='mm', warnings=(), tol, solver=None,
+         source='tests/golden/generate.py: Horn quaternion method in pure Python'):
     scale, rot, trans = truth
     b = [[offset[k] + rng.uniform(-spread[k], spread[k]) for k in range(3)] for _ in range(n)]
     a = [add(mul(scale, matvec(rot, p)), trans) for p in b]
@@ -238,7 +244,7 @@ def make(name, description, truth, n, rng, *, spread, offset=(0, 0, 0), noise=0.
         'schema': 'procrustes-golden/1',
         'name': name,
         'description': description,
-        'source': 'tests/golden/generate.py: Horn quaternion method in pure Python',
+        'source': source,
         'units': units,
         'ids': [f'P{i + 1}' for i in range(n)],
         'a': a,
@@ -249,7 +255,7 @@ def make(name, description, truth, n, rng, *, spread, offset=(0, 0, 0), noise=0.
         'expected_warnings': list(warnings),
         'tolerance': tol,
     }
-    case['expected'] = solve_case(case)
+    case['expected'] = solve_case(case, solver)
     return case
 
 
@@ -285,6 +291,13 @@ def main():
              (1000.0, rot_axis_angle([0.2, 0.1, 1], 5.0), [100.0, 200.0, 300.0]), 6, rng,
              spread=(3, 3, 1), warnings=['large_scale'],
              tol={'length': 1e-9, 'rotation': 1e-12, 'scale': 1e-10, 'sigma_relative': 0, 'sigma_absolute': 1e-6}),
+        make('geodetic', 'A 100 km network in geocentric metres (about 6400 km from the origin), 5 mm noise. '
+             'The expected figures are the exact least-squares solution of the double input: Horn\'s method in '
+             '50-digit mpmath arithmetic (tests/golden/highprec.py), rounded to doubles only at the end.',
+             (1.0 + 1.2e-6, rot_axis_angle([0.3, -0.5, 0.8], 7.0), [120.5, -85.2, 310.7]), 20, rng,
+             spread=(5e4, 5e4, 2e4), offset=(4.18e6, 0.81e6, 4.73e6), noise=5e-3, units='m',
+             solver=horn_mp, source='tests/golden/highprec.py: Horn quaternion method in 50-digit mpmath',
+             tol={'length': 2e-9, 'rotation': 1e-13, 'scale': 1e-14, 'sigma_relative': 1e-4, 'sigma_absolute': 0}),
     ]
     for c in cases:
         jsonfmt.write(os.path.join(here, f"{c['name']}.json"), c)
