@@ -1,5 +1,9 @@
 // Plain data shapes of the API. Points are flat Float64Arrays of x, y, z triples.
 
+/** The models, each listed once. */
+export const MODEL_KINDS = ['similarity', 'rigid', 'fixed_scale'] as const;
+export type ModelKind = (typeof MODEL_KINDS)[number];
+
 /** The model fitted, always B → A: a = S·R·b + T. */
 export type Model =
   | { kind: 'similarity' }

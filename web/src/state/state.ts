@@ -2,10 +2,10 @@
 // session file, the share link and localStorage hold, so it stays plain JSON. Each enumeration is
 // listed here once; validateState is the one gate every stored, opened or linked state passes.
 import { LENGTH_UNITS, RESIDUAL_UNITS, type LengthUnit, type ResidualUnit } from '../lib/units';
+import { MODEL_KINDS, type ModelKind } from '../lib/types';
 import type { Failure } from './outcome';
 
-export const MODEL_KINDS = ['similarity', 'rigid', 'fixed_scale'] as const;
-export type ModelKind = (typeof MODEL_KINDS)[number];
+export { MODEL_KINDS, type ModelKind } from '../lib/types';
 export const SCALE_UNITS = ['ppm', 'factor'] as const;
 export type ScaleUnit = (typeof SCALE_UNITS)[number];
 export const SORT_COLUMNS = ['order', 'id', 'dx', 'dy', 'dz', 'd', 'loo'] as const;

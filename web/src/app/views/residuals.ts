@@ -5,20 +5,12 @@ import type { ResidualRow } from '../../engine/pipeline';
 import { fixed, signed } from '../../lib/format';
 import { unitSlug } from '../../lib/units';
 import type { MessageKey } from '../../i18n/i18n';
-import type { SortColumn } from '../../state/state';
+import { SORT_COLUMNS, type SortColumn } from '../../state/state';
 import { append, data, h } from '../dom';
 import { errorText } from '../messages';
 import type { Ctx, Section } from '../view';
 
-const COLUMNS: { column: SortColumn; key: MessageKey }[] = [
-  { column: 'order', key: 'residuals.order' },
-  { column: 'id', key: 'residuals.id' },
-  { column: 'dx', key: 'residuals.dx' },
-  { column: 'dy', key: 'residuals.dy' },
-  { column: 'dz', key: 'residuals.dz' },
-  { column: 'd', key: 'residuals.d' },
-  { column: 'loo', key: 'residuals.loo' },
-];
+const COLUMNS = SORT_COLUMNS.map((column) => ({ column, key: `residuals.${column}` as const satisfies MessageKey }));
 
 const collator = new Intl.Collator(undefined, { numeric: true });
 
