@@ -56,7 +56,7 @@ test('b. Tables pasted as printed (tabs, digit-group spaces, Chinese header) giv
     const status = await page.getByTestId(`status-${side}`).innerText();
     assert.match(status, /9 points/);
     assert.match(status, /tab-separated/);
-    assert.match(status, /header row/);
+    assert.match(status, /header on line 1/);
   }
 });
 
@@ -122,7 +122,7 @@ test('e. Frame name, model and tolerance survive a reload, and the results are r
   await page.getByTestId('name-a').fill('Hall 3 — reference');
   await page.getByTestId('model').selectOption('rigid');
   await page.getByTestId('tolerance').fill('30');
-  await stored(page, '"tolerance": 30');
+  await stored(page, '"text": "30"');
   await stored(page, 'Hall 3 — reference');
   await page.reload();
   await page.getByTestId('points-a').waitFor();
@@ -131,7 +131,7 @@ test('e. Frame name, model and tolerance survive a reload, and the results are r
   assert.equal(await page.getByTestId('tolerance').inputValue(), '30');
   await eventually(async () => assert.equal(parseFloat(await cell(page, 'stat-m')), EXPECTED.rigidMeanError));
   assert.equal(await cell(page, 'param-scale'), '1.000000000000');
-  assert.match(await page.getByTestId('chart').locator('figcaption').innerText(), /±30\.0 µm/);
+  assert.match(await page.getByTestId('chart').locator('.chart-key').innerText(), /±30\.0 µm/);
   // Over-tolerance rows follow the restored tolerance: exactly the rows with |d| > 30.
   for (const row of await page.getByTestId('residual-row').all()) {
     const d = parseFloat((await row.locator('[data-raw]').allInnerTexts())[5]);

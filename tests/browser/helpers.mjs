@@ -72,9 +72,11 @@ export async function eventually(check, timeout = 5000) {
   }
 }
 
-/** The value cell (first td) of a parameter or statistics row. */
-export function cell(page, testId) {
-  return page.getByTestId(testId).locator('td').first().innerText();
+/** The number in the value cell (first td) of a parameter or statistics row, without its unit. */
+export async function cell(page, testId) {
+  const td = page.getByTestId(testId).locator('td').first();
+  const raw = td.locator('[data-raw]');
+  return (await raw.count()) ? raw.first().innerText() : td.innerText();
 }
 
 /** S, M and the per-axis maxima as shown. */
