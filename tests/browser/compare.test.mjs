@@ -110,7 +110,10 @@ async function checkBars(page, text) {
   const summary = await page.getByTestId('bars-table').locator('tr.summary-row').all();
   const rawErrors = bars.map((b) => b.length - NOMINAL);
   const [largest, smallest] = [Math.max(...rawErrors), Math.min(...rawErrors)];
-  const expected = [largest, smallest, largest - smallest].map((x) => signed(x * 1000, 1));
+  // Largest and smallest error signed; the range and the largest |error| are magnitudes; the
+  // last row is the largest |error| over the nominal's stated uncertainty (0.005 mm).
+  const maxAbs = Math.max(Math.abs(largest), Math.abs(smallest));
+  const expected = [signed(largest * 1000, 1), signed(smallest * 1000, 1), ((largest - smallest) * 1000).toFixed(1), (maxAbs * 1000).toFixed(1), (maxAbs / 0.005).toFixed(2)];
   assert.deepEqual(await Promise.all(summary.map((r) => r.locator('td [data-raw]').first().innerText())), expected);
   return table;
 }
