@@ -130,8 +130,12 @@ export function createEngine(): (state: AppState) => Result {
     const weights = p.pairs.map((q) => (excluded.has(q.id) ? 0 : 1));
     return attempt(() => fit(coordinates(a, p.pairs.map((q) => q.a)), coordinates(b, p.pairs.map((q) => q.b)), { model, weights }));
   });
-  const solved = memoLast((r: FitReport, p: Pairing, input: AppState['inputUnit'], residual: ResidualUnit, tolerance: number) =>
-    rowsOf(r, p, { input, residual }, tolerance),
+  // The outcome itself is cached, not only the rows: views redraw when `result.fit` changes.
+  const solved = memoLast(
+    (r: FitReport, p: Pairing, input: AppState['inputUnit'], residual: ResidualUnit, tolerance: number): Outcome<Solved> => ({
+      ok: true,
+      value: rowsOf(r, p, { input, residual }, tolerance),
+    }),
   );
   const compared = memoLast((a: ParsedList, b: ParsedList, p: Pairing, r: FitReport, fixedScale: number | undefined, externals: ExternalInput[]) =>
     compareMethods(a, b, p, { weights: Array.from(r.inFit, (x) => (x ? 1 : 0)), fixedScale, externals, fitted: r }),
@@ -195,7 +199,7 @@ export function createEngine(): (state: AppState) => Result {
       return out;
     }
     const report = f.value;
-    out.fit = { ok: true, value: solved(report, p, state.inputUnit, state.residualUnit, tolerance) };
+    out.fit = solved(report, p, state.inputUnit, state.residualUnit, tolerance);
     const ext = externalInputs(JSON.stringify(state.externals.map((e) => e.name)), ...externals);
     const fixedScale = model.value.kind === 'fixed_scale' ? model.value.scale : undefined;
     out.comparison = compared(a.value, b.value, p, report, fixedScale, ext);
