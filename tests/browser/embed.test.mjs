@@ -32,7 +32,8 @@ test('mediawiki.html: the widget in Chinese', async (t) => {
   const page = await open(t, 'mediawiki.html');
   const frame = page.frameLocator('#widget');
   assert.match(await textOf(frame.getByTestId('param-scale'), SCALE_TEXT), new RegExp(SCALE_TEXT));
-  assert.equal(await frame.locator('html').getAttribute('lang'), 'zh-Hans');
+  // The widget is marked embedded, so the calculator's root (not <html>) carries the language.
+  assert.equal(await frame.locator('#app').getAttribute('lang'), 'zh-Hans');
   assert.equal(await frame.getByTestId('lang').inputValue(), 'zh');
 });
 

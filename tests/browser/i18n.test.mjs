@@ -62,10 +62,13 @@ test('en: a result named by the user shows as data wherever its name appears', a
   assert.deepEqual(found, [], `user text not marked data-raw:\n  ${found.join('\n  ')}`);
 });
 
-/** A catalogue module (web/src/i18n/*.ts) as a data: URL, its relative imports mapped to URLs. */
+/** A catalogue module (web/src/i18n/*.ts) as a data: URL, its relative imports mapped to URLs
+ * and its JSON imports inlined. */
 function moduleUrl(file, imports = {}) {
   const source = readFileSync(join(ROOT, 'web', 'src', 'i18n', file), 'utf8');
   let js = ts.transpileModule(source, { compilerOptions: { module: ts.ModuleKind.ESNext, target: ts.ScriptTarget.ES2022 } }).outputText;
+  // JSON imports (the library's catalogues) are inlined: a data: module cannot resolve them.
+  js = js.replace(/import (\w+) from (['"])(\.[^'"]+\.json)\2;/g, (_, name, _q, spec) => `const ${name} = ${readFileSync(join(ROOT, 'web', 'src', 'i18n', spec), 'utf8')};`);
   for (const [spec, url] of Object.entries(imports)) js = js.replace(new RegExp(`(['"])${spec.replace('.', '\\.')}\\1`, 'g'), JSON.stringify(url));
   return `data:text/javascript;base64,${Buffer.from(js).toString('base64')}`;
 }

@@ -20,11 +20,12 @@ function field(label: string, control: HTMLElement, error: string | null = null)
   return h('div', { class: 'field' }, h('label', { attrs: { for: id } }, label), control, error ? h('p', { id: errId, class: 'field-error', attrs: { 'data-testid': `${control.dataset.testid}-error` } }, error) : null);
 }
 
-function select<T extends string>(value: T, options: { value: T; label: string }[], onChange: (v: T) => void, testId: string): HTMLSelectElement {
+/** `raw` marks the labels as data (numbers), not interface text. */
+function select<T extends string>(value: T, options: { value: T; label: string }[], onChange: (v: T) => void, testId: string, raw = false): HTMLSelectElement {
   const el = h(
     'select',
     { attrs: { 'data-testid': testId, 'data-focus': testId }, on: { change: () => onChange(el.value as T) } },
-    options.map((o) => h('option', { attrs: { value: o.value } }, o.label)),
+    options.map((o) => h('option', { attrs: { value: o.value, 'data-raw': raw } }, o.label)),
   );
   el.value = value;
   return el;
@@ -51,7 +52,7 @@ function render(c: Ctx): HTMLElement {
     h('div', { class: 'fields' },
       field(t('options.inputUnit'), select(state.inputUnit, LENGTH_UNITS.map((u) => ({ value: u, label: unit(u) })), (v) => act.update({ inputUnit: v }), 'input-unit')),
       field(t('options.residualUnit'), select(state.residualUnit, RESIDUAL_UNITS.map((u) => ({ value: u, label: unit(u) })), setResidualUnit, 'residual-unit')),
-      field(t('options.decimals'), select(String(state.decimals), decimals, (v) => act.update({ decimals: Number(v) }), 'decimals')),
+      field(t('options.decimals'), select(String(state.decimals), decimals, (v) => act.update({ decimals: Number(v) }), 'decimals', true)),
       field(t('options.model'), select(state.model, MODEL_KINDS.map((m) => ({ value: m, label: t(`options.model.${m}` as MessageKey) })), (v) => act.update({ model: v }), 'model')),
       state.model === 'fixed_scale'
         ? h('div', { class: 'fixed-scale' },

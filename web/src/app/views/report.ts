@@ -23,7 +23,7 @@ function header(c: Ctx): HTMLElement {
       row('report.frames', h('span', {}, t('report.frameLine', { a: state.frames[0].name, b: state.frames[1].name }))),
       row('report.units', h('span', {}, t('report.unitLine', { input: unit(state.inputUnit), residual: unit(state.residualUnit) }))),
       row('report.model', h('span', {}, model)),
-      row('report.tolerance', h('span', {}, result.tolerance > 0 ? `${fixed(result.tolerance, state.decimals)} ${unit(state.residualUnit)}` : t('report.toleranceOff'))),
+      row('report.tolerance', result.tolerance > 0 ? h('span', {}, data(fixed(result.tolerance, state.decimals)), ` ${unit(state.residualUnit)}`) : h('span', {}, t('report.toleranceOff'))),
       row('report.direction', data('B → A: a = S·R·b + T')),
     )),
   );
