@@ -19,8 +19,8 @@ const REPORT = [
   ['report title', /Station transform report/],
   ['tool version', new RegExp(`Tool version\\s+${VERSION.replace(/\./g, '\\.')}\\s`)],
   ['scale S', new RegExp(`Scale S\\s+${EXPECTED.scaleText.replace('.', '\\.')}\\s`)],
-  ['mean error M', /Mean error M\s+17\.1 [µμ]m/], // NFKC turns the micro sign into mu
-  ['per-axis maxima', /Max \|error\| x \/ y \/ z\s+24\.5 \/ 42\.5 \/ 32\.8\s/],
+  ['mean error M', /Mean error M\s+17\.1\s*[µμ]m/], // NFKC turns the micro sign into mu; the unit is a span of its own
+  ['per-axis maxima', /Max \|error\| x \/ y \/ z \([µμ]m\)\s+24\.5 \/ 42\.5 \/ 32\.8\s/],
   ['7-parameter comparison row', row('7-parameter', ['17.1', '15.2', '18.5', '17.4', '24.5', '42.5', '32.8'])],
   ['rigid comparison row', row('6-parameter rigid', ['28.7'])],
   ['Table 3 comparison row', row('Tracker software \\(paper Table 3\\)', ['25.0', '21.2', '34.2', '16.2', '52.6', '71.9', '29.9'])],
@@ -35,9 +35,20 @@ const INPUTS_ONLY = [
   ['the header row of the lists', /point, x, y, z/],
 ];
 
+/** The appendix lists the coordinates the fit used, as parsed (not the boxes' text). */
+const APPENDIX = [
+  ['A\'s first point', /1\s+-952\.0458\s+3260\.8706\s+-342\.4913/],
+  ['B\'s first point', /1\s+2062\.2185\s+-433\.7100\s+-324\.0913/],
+];
+
 function checkReport(text, route) {
   for (const [what, pattern] of REPORT) assert.match(text, pattern, `${route}: ${what} missing`);
-  for (const [what, pattern] of INPUTS_ONLY) assert.doesNotMatch(text, pattern, `${route}: ${what} is printed`);
+  const at = text.indexOf('Appendix: input coordinates');
+  assert.ok(at > 0, `${route}: the appendix of input coordinates is missing`);
+  const [body, appendix] = [text.slice(0, at), text.slice(at)];
+  for (const [what, pattern] of INPUTS_ONLY) assert.doesNotMatch(body, pattern, `${route}: ${what} is printed`);
+  for (const [what, pattern] of APPENDIX) assert.match(appendix, pattern, `${route}: appendix: ${what} missing`);
+  for (const [what, pattern] of INPUTS_ONLY.slice(2)) assert.doesNotMatch(appendix, pattern, `${route}: appendix: ${what} is printed`);
 }
 
 test('PDF (A4) of the example: header, figures and comparison, no input boxes', async (t) => {
