@@ -1,0 +1,175 @@
+// Property tests of the state's ways in: whatever text a session file, stored copy or share link
+// holds, reading it gives an Outcome (never an exception), a refusal names a code with a message,
+// and every valid state comes back unchanged through a session file and a share link.
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { en } from '../src/i18n/en';
+import { LENGTH_UNITS, RESIDUAL_UNITS } from '../src/lib/units';
+import type { Outcome } from '../src/state/outcome';
+import { readSession, SESSION_FORMAT, toSession } from '../src/state/session';
+import { decodeShare, encodeShare } from '../src/state/share';
+import { emptyState, MAX_DECIMALS, MODEL_KINDS, SCALE_UNITS, SORT_COLUMNS, validateState, type AppState } from '../src/state/state';
+
+const RUNS = { numRuns: 300 };
+
+/** Checks an Outcome's shape: ok with a value, or a failure whose code has a message. */
+function isOutcome(r: Outcome<unknown>): boolean {
+  if (r.ok) return r.value !== undefined;
+  return typeof r.error.code === 'string' && `error.${r.error.code}` in en && typeof r.error.details === 'object';
+}
+
+// User text: any UTF-16 code units (lone surrogates included), any code points, and graphemes.
+const codeUnits = fc.string({ unit: fc.integer({ min: 0, max: 0xffff }).map((c) => String.fromCharCode(c)), maxLength: 30 });
+const userText = fc.oneof(
+  codeUnits,
+  fc.string({ unit: 'binary', maxLength: 30 }),
+  fc.string({ unit: 'grapheme', maxLength: 12 }),
+  fc.constantFrom('', '<script>alert(1)</script>', '"\'\\', '🛰 站 2', '\u202e\u200b\ufeff', '=HYPERLINK("x")', '__proto__', '\r\n\t'),
+);
+
+const stateArb: fc.Arbitrary<AppState> = fc.record({
+  frames: fc.tuple(fc.record({ name: userText, text: userText }), fc.record({ name: userText, text: userText })).map(([a, b]) => [a, b]),
+  inputUnit: fc.constantFrom(...LENGTH_UNITS),
+  residualUnit: fc.constantFrom(...RESIDUAL_UNITS),
+  decimals: fc.integer({ min: 0, max: MAX_DECIMALS }),
+  model: fc.constantFrom(...MODEL_KINDS),
+  fixedScale: userText,
+  fixedScaleUnit: fc.constantFrom(...SCALE_UNITS),
+  tolerance: fc.record({ text: userText, unit: fc.constantFrom(...RESIDUAL_UNITS) }),
+  excluded: fc.array(userText, { maxLength: 4 }),
+  sort: fc.record({ column: fc.constantFrom(...SORT_COLUMNS), descending: fc.boolean() }),
+  otherPoints: userText,
+  externals: fc.array(fc.record({ name: userText, text: userText }), { maxLength: 3 }),
+  bars: fc.record({ text: userText, nominal: userText, uncertainty: userText }),
+});
+
+const FIELDS = [...Object.keys(emptyState()), 'a', 'b', '__proto__', 'constructor', 'toString', 'x'];
+
+/** Objects that look like states: known field names (and some others) with any JSON values,
+ * nested one level like frames and sort. */
+const stateLike = fc.dictionary(
+  fc.constantFrom(...FIELDS),
+  fc.oneof(
+    fc.jsonValue({ maxDepth: 2 }),
+    fc.array(fc.dictionary(fc.constantFrom('name', 'text', 'unit', '__proto__'), fc.jsonValue({ maxDepth: 1 })), { maxLength: 3 }),
+    fc.dictionary(fc.constantFrom('column', 'descending', 'text', 'unit', 'nominal', 'uncertainty', 'constructor'), fc.jsonValue({ maxDepth: 1 })),
+  ),
+  { maxKeys: 6 },
+);
+
+const sessionLike = fc.record(
+  {
+    format: fc.oneof(fc.constant(SESSION_FORMAT), fc.jsonValue({ maxDepth: 0 })),
+    version: fc.oneof(fc.constantFrom(1, 2), fc.jsonValue({ maxDepth: 0 }), fc.integer()),
+    savedAt: fc.jsonValue({ maxDepth: 0 }),
+    state: fc.oneof(stateLike, fc.jsonValue({ maxDepth: 2 })),
+  },
+  { requiredKeys: [] },
+);
+
+/** Replace, insert or delete characters of a text, or cut it. */
+function mutated(text: fc.Arbitrary<string>): fc.Arbitrary<string> {
+  const edit = fc.record({ at: fc.nat(), kind: fc.constantFrom('replace', 'insert', 'delete', 'cut'), char: fc.string({ unit: 'binary', minLength: 1, maxLength: 1 }) });
+  return fc.tuple(text, fc.array(edit, { minLength: 1, maxLength: 4 })).map(([t, edits]) =>
+    edits.reduce((s, e) => {
+      const i = s.length ? e.at % (s.length + 1) : 0;
+      switch (e.kind) {
+        case 'replace':
+          return s.slice(0, i) + e.char + s.slice(i + 1);
+        case 'insert':
+          return s.slice(0, i) + e.char + s.slice(i);
+        case 'delete':
+          return s.slice(0, i) + s.slice(i + 1);
+        default:
+          return s.slice(0, i);
+      }
+    }, t),
+  );
+}
+
+describe('readSession never throws', () => {
+  it('on arbitrary text', () => {
+    fc.assert(fc.property(fc.string({ unit: 'binary', maxLength: 200 }), (text) => isOutcome(readSession(text))), RUNS);
+  });
+
+  it('on arbitrary JSON', () => {
+    fc.assert(fc.property(fc.jsonValue(), (v) => isOutcome(readSession(JSON.stringify(v)))), RUNS);
+  });
+
+  it('on session-like files with state-like contents', () => {
+    fc.assert(
+      fc.property(sessionLike, (file) => {
+        const r = readSession(JSON.stringify(file));
+        expect(isOutcome(r)).toBe(true);
+        // What it accepts is itself a valid state.
+        if (r.ok) expect(validateState(r.value)).toEqual({ ok: true, value: r.value });
+      }),
+      RUNS,
+    );
+  });
+
+  it('on mutated valid session files', () => {
+    const text = stateArb.map((s) => toSession(s));
+    fc.assert(fc.property(mutated(text), (t) => isOutcome(readSession(t))), RUNS);
+  });
+});
+
+describe('decodeShare never throws', () => {
+  it('on arbitrary strings, with and without the prefix', () => {
+    const fragment = fc.oneof(
+      fc.string({ unit: 'binary', maxLength: 100 }),
+      fc.string({ maxLength: 100 }).map((s) => `s2.${s}`),
+      fc.string({ maxLength: 100 }).map((s) => `#s1.${s}`),
+    );
+    fc.assert(fc.property(fragment, (f) => isOutcome(decodeShare(f))), RUNS);
+  });
+
+  it('on base64url of arbitrary bytes and of arbitrary JSON', () => {
+    const bytes = fc.uint8Array({ maxLength: 120 }).map((b) => `s2.${Buffer.from(b).toString('base64url')}`);
+    const json = fc
+      .tuple(fc.constantFrom(1, 2), fc.oneof(fc.jsonValue(), stateLike))
+      .map(([version, v]) => `s${version}.${Buffer.from(JSON.stringify(v) ?? 'null').toString('base64url')}`);
+    fc.assert(fc.property(fc.oneof(bytes, json), (f) => isOutcome(decodeShare(f))), RUNS);
+  });
+
+  it('on mutated valid links', () => {
+    const links = stateArb.map((s) => encodeShare(s) ?? 's2.e30');
+    fc.assert(
+      fc.property(mutated(links), (f) => {
+        const r = decodeShare(f);
+        expect(isOutcome(r)).toBe(true);
+        if (r.ok) expect(validateState(r.value)).toEqual({ ok: true, value: r.value });
+      }),
+      RUNS,
+    );
+  });
+});
+
+describe('valid states round-trip unchanged', () => {
+  it('validateState accepts them as they are', () => {
+    fc.assert(fc.property(stateArb, (s) => {
+        expect(validateState(s)).toEqual({ ok: true, value: s });
+      }), RUNS);
+  });
+
+  it('through toSession / readSession', () => {
+    fc.assert(
+      fc.property(stateArb, (s) => {
+        const r = readSession(toSession(s, new Date(0)));
+        expect(r).toEqual({ ok: true, value: s, savedAt: '1970-01-01T00:00:00.000Z' });
+      }),
+      RUNS,
+    );
+  });
+
+  it('through encodeShare / decodeShare', () => {
+    fc.assert(
+      fc.property(stateArb, (s) => {
+        const f = encodeShare(s);
+        expect(f).not.toBeNull(); // these states are far below the link limit
+        expect(decodeShare(f as string)).toEqual({ ok: true, value: s });
+      }),
+      RUNS,
+    );
+  });
+});
