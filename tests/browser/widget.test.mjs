@@ -28,14 +28,16 @@ test('the fragment sets the inputs and options, and a new fragment replaces them
   await clean();
 });
 
-test('no fragment shows the paper example; a broken one shows empty panes', async (t) => {
+test('no fragment shows the paper example; a broken one says why and changes nothing', async (t) => {
   const { page, clean } = await strictPage(t, browser, files);
   await page.goto(`${ORIGIN}/widget.html`);
   await textOf(scale(page), SCALE_TEXT);
   assert.equal(await page.getByTestId('name-a').inputValue(), 'Station A (paper Table 1)');
+  const before = await page.getByTestId('points-a').inputValue();
   await page.evaluate(() => { location.hash = 's1.not-a-share-link'; });
-  await page.getByTestId('status-a').filter({ hasText: 'No points yet.' }).waitFor();
-  assert.equal(await page.getByTestId('points-a').inputValue(), '');
-  assert.equal(await page.getByTestId('param-scale').count(), 0);
+  assert.match(await textOf(page.getByTestId('notice-link-error'), 'could not be opened'), /damaged or cut short.*Nothing was changed/);
+  assert.equal(await page.getByTestId('points-a').inputValue(), before);
+  assert.equal(await page.getByTestId('name-a').inputValue(), 'Station A (paper Table 1)');
+  assert.equal(await scale(page).locator('[data-raw]').first().innerText(), SCALE_TEXT);
   await clean();
 });
