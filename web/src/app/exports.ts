@@ -1,7 +1,7 @@
 // Exports: the residual table as CSV and the result as JSON (schema in docs/result-schema.md),
 // every number to 17 significant digits so scripts get exactly what the solver computed.
 import type { MovedPoint, ResidualRow, Solved } from '../engine/pipeline';
-import { csvCell, csvRow } from '../lib/csv';
+import { csvRow } from '../lib/csv';
 import { fixed, full } from '../lib/format';
 import type { Pairing } from '../lib/pairing';
 import type { FitReport, Statistics, TransformReport } from '../lib/types';
@@ -12,14 +12,14 @@ export const RESULT_VERSION = 1;
 
 /** Points carried into A, as CSV. */
 export function othersCsv(points: MovedPoint[], decimals: number): string {
-  const rows = points.map((p) => csvRow([csvCell(p.id), ...p.xyz.map((c) => fixed(c, decimals))]));
+  const rows = points.map((p) => csvRow([p.id, ...p.xyz.map((c) => fixed(c, decimals))]));
   return ['id,x,y,z', ...rows].join('\n') + '\n';
 }
 
 export function residualCsv(rows: ResidualRow[], unit: string, decimals: number): string {
   const head = ['id', 'in_fit', `dx_${unit}`, `dy_${unit}`, `dz_${unit}`, `d_${unit}`, `loo_d_${unit}`].join(',');
   const body = rows.map((r) =>
-    csvRow([csvCell(r.id), r.inFit ? '1' : '0', ...[r.dx, r.dy, r.dz, r.d].map((v) => fixed(v, decimals)), Number.isNaN(r.loo) ? '' : fixed(r.loo, decimals)]),
+    csvRow([r.id, r.inFit ? '1' : '0', ...[r.dx, r.dy, r.dz, r.d].map((v) => fixed(v, decimals)), Number.isNaN(r.loo) ? '' : fixed(r.loo, decimals)]),
   );
   return [head, ...body].join('\n') + '\n';
 }
