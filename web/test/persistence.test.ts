@@ -198,6 +198,31 @@ describe('a save that does not fit', () => {
     expect(stored(local, KEYS.main)).toEqual(mid2);
   });
 
+  it('whatever part of a save does not fit, a lone tab never detaches from its own copy', () => {
+    // Regression: the main copy fitted but its sequence number did not, so the next save took
+    // the tab for another's and detached it.
+    const small = withText('S,1,2,3\n'.repeat(10));
+    const large = withText('L,1,2,3\n'.repeat(30));
+    const now = () => new Date(0);
+    const probe = new MapStorage();
+    const sizes = new Persistence({ local: probe, session: null, now });
+    for (let i = 0; i < 9; i++) sizes.save(small);
+    const base = [...probe.map].reduce((n, [k, v]) => n + k.length + v.length, 0);
+    const full = base + (large.frames[0].text.length - small.frames[0].text.length) + 40;
+    for (let limit = base; limit <= full; limit++) {
+      const local = new QuotaStorage(1e9);
+      const p = new Persistence({ local, session: null, now });
+      for (let i = 0; i < 9; i++) p.save(small); // seq 9 → 10 makes the number one digit longer
+      local.limit = limit;
+      const status = p.save(large);
+      const expected = status.kind === 'saved' ? large : small;
+      expect(stored(local, KEYS.main), `limit ${limit}`).toEqual(expected);
+      local.limit = 1e9;
+      expect(p.save(small), `limit ${limit}`).toEqual({ kind: 'saved' });
+      expect(new Persistence({ local, session: new MapStorage() }).load().state).toEqual(small);
+    }
+  });
+
   it('a first save that fails leaves nothing behind but the stale mark, and load says nothing is stored', () => {
     const local = new QuotaStorage(2000);
     const p = new Persistence({ local, session: new MapStorage() });

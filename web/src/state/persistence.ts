@@ -188,9 +188,15 @@ export class Persistence {
   }
 
   private writeMain(text: string, override: boolean): PersistStatus {
-    if (!this.write(KEYS.main, text)) return this.failed();
+    // The sequence number first: a main copy written without it would look like another tab's
+    // to this tab's next save, and like this tab's old copy to the other tabs.
     const meta: Meta = { tab: this.tabId, seq: this.seq + 1, ...(override ? { override } : {}) };
-    this.write(KEYS.meta, JSON.stringify(meta));
+    const oldMeta = this.get(KEYS.meta);
+    if (!this.write(KEYS.meta, JSON.stringify(meta))) return this.failed();
+    if (!this.write(KEYS.main, text)) {
+      if (oldMeta === null || !this.set(KEYS.meta, oldMeta)) this.remove(KEYS.meta);
+      return this.failed();
+    }
     this.seq = meta.seq;
     this.remove(KEYS.stale);
     this.status = { kind: 'saved' };
