@@ -75,7 +75,7 @@ impl Similarity {
             return Err(Error::NonFiniteTransform);
         }
         let deviation = (rotation.transpose() * rotation - Matrix3::identity()).amax();
-        if !(deviation <= ORTHONORMAL_TOLERANCE) {
+        if deviation.is_nan() || deviation > ORTHONORMAL_TOLERANCE {
             return Err(Error::NotOrthonormal { deviation });
         }
         let determinant = rotation.determinant();

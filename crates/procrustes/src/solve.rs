@@ -247,7 +247,7 @@ mod tests {
     /// following two of the Hadamard patterns `pattern` (each orthogonal to x and to the others).
     fn hadamard(l: f64, delta: f64, pattern: [u32; 2]) -> Vec<[f64; 3]> {
         let h = |row: u32, i: u32| {
-            if (row & i).count_ones() % 2 == 0 {
+            if (row & i).count_ones().is_multiple_of(2) {
                 1.0
             } else {
                 -1.0
