@@ -11,7 +11,7 @@ import { pageSections } from './layout';
 import { commands, type Commands } from './commands';
 import { sortBy, toggle } from './reducers';
 import { Sections, type Actions, type Notice } from './view';
-import { Persistence, type StorageLike } from '../state/persistence';
+import { KEYS, Persistence, type StorageLike } from '../state/persistence';
 import { decodeShare } from '../state/share';
 import type { Failure } from '../state/outcome';
 import type { AppState } from '../state/state';
@@ -69,6 +69,8 @@ export class App {
     this.t = translator(this.lang);
     const loaded = this.persistence.load();
     if (loaded.notice) this.notices.push(loaded.notice.kind === 'restored-detached' ? { kind: 'persist', status: this.persistence.status } : loaded.notice);
+    // Blocked storage (a sandboxed frame) is said at once, not only when a save changes status.
+    if (this.persistence.status.kind === 'unavailable') this.notices.push({ kind: 'persist', status: this.persistence.status });
     this.state = loaded.state ?? env.initial?.() ?? exampleState(this.t);
     if (env.initialNotice) this.notices.push({ kind: 'state-error', error: env.initialNotice });
     if (env.link) this.openLink(env.link, loaded.state);
@@ -174,7 +176,15 @@ export class App {
   }
 
   private otherTab(key: string | null): void {
-    const adopted = this.persistence.otherTabSaved(key, this.state);
+    // Edits not yet saved must not be replaced by the other tab's copy: saving them now finds the
+    // stored copy changed and keeps this tab's work apart (detached), with the notice.
+    if (this.saveTimer !== null && (key === KEYS.meta || key === KEYS.main || key === null)) {
+      this.flush();
+      return;
+    }
+    // The main copy is written after its sequence number, so its own event is the one that
+    // finds both new: ask then too.
+    const adopted = this.persistence.otherTabSaved(key === KEYS.main ? KEYS.meta : key, this.state);
     if (adopted) {
       this.addNotice({ kind: 'adopted' });
       this.state = adopted;

@@ -56,7 +56,14 @@ export function guardedStorage(get: () => StorageLike | null | undefined): Stora
     const s = get();
     if (!s) return null;
     const probe = 'procrustes-calculator/probe';
-    s.setItem(probe, '1');
+    try {
+      s.setItem(probe, '1');
+    } catch (e) {
+      // A storage full to the last byte still holds the user's work: read it, and let the
+      // next save report that it did not fit. Only an empty one that takes nothing is no storage.
+      if (s.getItem(KEYS.main) === null) throw e;
+      return s;
+    }
     s.removeItem(probe);
     return s;
   } catch {
@@ -93,6 +100,8 @@ export class Persistence {
   private readonly tabId: string;
   /** The main copy's sequence number this tab last read or wrote. */
   private seq = 0;
+  /** The main copy's text as this tab last read or wrote it. */
+  private mainText: string | null = null;
   private readonly now: () => Date;
 
   constructor(o: PersistenceOptions) {
@@ -115,6 +124,7 @@ export class Persistence {
       this.attach();
     }
     const text = this.get(KEYS.main);
+    this.mainText = text;
     this.seq = readMeta(this.get(KEYS.meta))?.seq ?? 0;
     if (!text) return { state: null, notice: null };
     const r = readSession(text);
@@ -149,12 +159,18 @@ export class Persistence {
     if (!this.local || (key !== KEYS.meta && key !== null) || this.status.kind === 'detached') return null;
     const meta = readMeta(this.get(KEYS.meta));
     if (!meta || meta.seq === this.seq) return null;
-    const stored = meta.override ? null : this.read(KEYS.main);
+    // The other tab writes the number before the copy (and may drop the copy to make room for
+    // it): until the copy itself has changed, the one here is the old one, and following it
+    // would take the new copy's number for it. (The app asks again on the copy's own event.)
+    const text = this.get(KEYS.main);
+    if (!meta.override && (text === null || text === this.mainText)) return null;
+    const stored = meta.override ? null : this.parse(text as string);
     if (!stored) {
       this.detach('other-tab', current);
       return null;
     }
     this.seq = meta.seq;
+    this.mainText = text;
     return stored;
   }
 
@@ -168,6 +184,7 @@ export class Persistence {
   returnToMain(): AppState | null {
     this.attach();
     this.seq = readMeta(this.get(KEYS.meta))?.seq ?? 0;
+    this.mainText = this.get(KEYS.main);
     return this.read(KEYS.main);
   }
 
@@ -198,6 +215,7 @@ export class Persistence {
       return this.failed();
     }
     this.seq = meta.seq;
+    this.mainText = text;
     this.remove(KEYS.stale);
     this.status = { kind: 'saved' };
     return this.status;
@@ -234,8 +252,12 @@ export class Persistence {
 
   private read(key: string): AppState | null {
     const text = this.get(key);
-    const r = text ? readSession(text) : null;
-    return r?.ok ? r.value : null;
+    return text ? this.parse(text) : null;
+  }
+
+  private parse(text: string): AppState | null {
+    const r = readSession(text);
+    return r.ok ? r.value : null;
   }
 
   /** setItem, retried once after dropping the old value of the same key (which may free the
