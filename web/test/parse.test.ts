@@ -409,6 +409,13 @@ describe('messages that say enough and not too much', () => {
     expect(e.message).toContain(`"${'9'.repeat(40)}…"`);
   });
 
+  it.each([
+    ['digits before a letter', `${'1'.repeat(100_000)}x`],
+    ['an inner run of spaces', `1${' '.repeat(100_000)}x`],
+  ])('refuses a long field of %s in linear time (a quadratic regex would take minutes)', (_, text) => {
+    expect(fails(`0;${text};0`).code).toBe('not_a_number');
+  });
+
   it('does not cut a surrogate pair in half', () => {
     const id = `${'x'.repeat(39)}😀tail`;
     const e = fails(`${id},1,2,3\n${id},4,5,6`);

@@ -6,7 +6,7 @@
 // before a trigger is included, so that a literal `'=x` keeps its own apostrophe through the
 // round trip (parsePoints drops exactly one).
 const FORMULA = /^'*[^\S\t\r]*[=+\-@\t\r]/;
-const PLAIN_NUMBER = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
+const PLAIN_NUMBER = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$/;
 // RFC 4180 quotes fields with the separator, quotes or line breaks; parsePoints would also take
 // a bare semicolon or tab for the separator, `#` for a comment line, and trim outer spaces.
 const NEEDS_QUOTES = /[",;\t\r\n]|^#|^\s|\s$/;

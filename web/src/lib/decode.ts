@@ -41,9 +41,10 @@ function nulPattern(bytes: Uint8Array): 'utf-16le' | 'utf-16be' | 'binary' | nul
   }
   if (even + odd === 0) return null;
   const half = n / 2;
-  // ASCII in UTF-16 has a NUL in (nearly) every other byte and none in between.
-  if (odd >= 0.4 * half && even <= 0.02 * half) return 'utf-16le';
-  if (even >= 0.4 * half && odd <= 0.02 * half) return 'utf-16be';
+  // ASCII in UTF-16 has a NUL in (nearly) every other byte and none in between; a point list is
+  // mostly ASCII digits even with a Chinese header.
+  if (odd >= 0.7 * half && even <= 0.02 * half) return 'utf-16le';
+  if (even >= 0.7 * half && odd <= 0.02 * half) return 'utf-16be';
   return 'binary';
 }
 

@@ -12,7 +12,7 @@ const FRAC = `(?:\\d{3}${GROUP})+\\d{1,3}|\\d+`;
 const NUMBER = new RegExp(`^(${SIGN}?)(${INT})?(?:([.,])(${FRAC})?)?(?:[eE](${SIGN}?\\d+))?$`);
 
 // The common case, a plain ASCII number with a decimal point or none, goes straight to Number().
-const PLAIN = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
+const PLAIN = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$/;
 
 /** A number as written: its value (±Infinity when out of range) and its decimal mark. */
 export interface Scanned {
@@ -101,7 +101,13 @@ const GROUPED = /^[+\-\u2212]?\d{1,3}(?:(?:,\d{3})+(?:\.\d*)?|(?:\.\d{3})+(?:,\d
 
 /** Trims white space but not U+FEFF, which String.prototype.trim would drop unseen. */
 export function trimSpace(text: string): string {
-  return text.replace(/^[^\S\uFEFF]+|[^\S\uFEFF]+$/g, '');
+  // By index: a trailing-space regex would be quadratic on long inner runs of spaces.
+  const space = (i: number) => text.charCodeAt(i) !== 0xfeff && /\s/.test(text[i]);
+  let start = 0;
+  let end = text.length;
+  while (start < end && space(start)) start++;
+  while (end > start && space(end - 1)) end--;
+  return start === 0 && end === text.length ? text : text.slice(start, end);
 }
 
 /** Why `text` (which scan did not accept, or found out of range) is not a number. */

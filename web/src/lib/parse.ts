@@ -70,8 +70,8 @@ export function tokenise(text: string): { rows: Row[]; separator: Separator } {
 }
 
 function detectSeparator(all: string[]): Separator {
-  // Quoted fields may hold any separator: `"P;1",1,2,3` is comma-separated.
-  const lines = all.map((t) => (t.includes('"') ? t.replace(/"(?:[^"]|"")*"?/g, '""') : t));
+  // Closed quoted fields may hold any separator: `"P;1",1,2,3` is comma-separated.
+  const lines = all.map((t) => (t.includes('"') ? t.replace(/"(?:[^"]|"")*"/g, '""') : t));
   if (lines.some((t) => t.includes('\t'))) return 'tab';
   if (lines.some((t) => t.includes(';'))) return 'semicolon';
   if (lines.some((t) => t.split(',').length >= 3)) return 'comma';
