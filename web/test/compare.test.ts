@@ -24,6 +24,14 @@ describe('external results', () => {
     expect(m.error?.message).toBe('external result "SA": none of its 9 IDs match a common point; first IDs: Q1, Q2, Q3, …');
   });
 
+  it('says so when an external result without IDs is shorter than every common row of B', () => {
+    const late = { ...pairing, pairs: pairing.pairs.slice(5) };
+    const ext = { name: 'SA', list: parsePoints(paper.a.slice(0, 2).map((p) => p.join(' ')).join('\n')) };
+    const m = compareMethods(a, b, late, { weights: late.pairs.map(() => 1), externals: [ext] }).methods[2];
+    expect(m.error).toMatchObject({ code: 'external_no_rows', details: { name: 'SA', count: 2 } });
+    expect(m.error?.message).toMatch(/^external result "SA" has 2 rows and no point ID/);
+  });
+
   it('says so when the matching points are all out of the fit', () => {
     const ext = { name: 'SA', list: list(paper.a.slice(0, 2)) };
     const w = weights.map((_, i) => (i < 2 ? 0 : 1));

@@ -66,6 +66,13 @@ describe('decodeFile', () => {
     expect(failure(() => decodeFile(data))).toMatchObject({ code: 'binary_data', details: { offset: 0 } });
   });
 
+  it('leaves a few NULs of padding to the parser, which names them', () => {
+    const lines = Array.from({ length: 30 }, (_, i) => `P${i},1,2,3`).join('\n');
+    const text = decodeFile(Uint8Array.from([...utf8(`id,x,y,z\n${lines}`), 0, 0]));
+    expect(text.endsWith('3\0\0')).toBe(true);
+    expect(() => parsePoints(text)).toThrowError(/^line 31, column 4: .* contains U\+0000 NULL/);
+  });
+
   it('refuses UTF-32', () => {
     expect(failure(() => decodeFile(bytes(0xff, 0xfe, 0, 0, 0x31, 0, 0, 0)))).toMatchObject({ code: 'unsupported_encoding', details: { encoding: 'UTF-32' } });
   });

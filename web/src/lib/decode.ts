@@ -39,7 +39,8 @@ function nulPattern(bytes: Uint8Array): 'utf-16le' | 'utf-16be' | 'binary' | nul
       else odd++;
     }
   }
-  if (even + odd === 0) return null;
+  // A few NULs (padding some exporters leave at the end) are left to the field that holds them.
+  if (even + odd < Math.max(1, 0.01 * n)) return null;
   const half = n / 2;
   // ASCII in UTF-16 has a NUL in (nearly) every other byte and none in between; a point list is
   // mostly ASCII digits even with a Chinese header.
