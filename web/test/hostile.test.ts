@@ -69,6 +69,7 @@ const points: Case[] = [
   { input: 'P1,1,2,3\u20284', code: 'invisible_char', line: 1, column: 4 },
   { input: 'P1,１.５,2,3', code: 'full_width', line: 1, column: 2 },
   { input: 'P1,1\u30002,3,4', code: 'full_width', line: 1, column: 2 },
+  { input: 'P1,1\uFF255,2,3', code: 'full_width', line: 1, column: 2 },
   { input: 'P1,NaN,2,3', code: 'not_a_number', line: 1, column: 2 },
   { input: 'P1,Infinity,2,3', code: 'not_a_number', line: 1, column: 2 },
   { input: 'P1,1.2.3,2,3', code: 'not_a_number', line: 1, column: 2 },

@@ -423,6 +423,10 @@ describe('messages that say enough and not too much', () => {
     expect(e.message).not.toMatch(/[\uD800-\uDBFF](?![\uDC00-\uDFFF])/);
   });
 
+  it('names a full-width letter in full, however long its name', () => {
+    expect(fails('0;1\uFF255;0').message).toContain('"Ｅ" (U+FF25 FULLWIDTH LATIN CAPITAL LETTER E); type numbers');
+  });
+
   it('calls 1e309 out of range', () => {
     expect(fails('1e309,0,0')).toMatchObject({ code: 'number_range', details: { line: 1, column: 1, text: '1e309' } });
   });

@@ -32,6 +32,9 @@ export function hasKey(key: string): key is LibraryKey {
   return key in en;
 }
 
+/** Figures the library writes itself (a character's name, a file format), never cut. */
+const LIBRARY_TEXT = ['char', 'format', 'encoding'];
+
 /** Longest user text repeated in a message; longer text is cut with an ellipsis. */
 export const QUOTE_LIMIT = 40;
 
@@ -57,7 +60,8 @@ export function figures(details: ErrorDetails, ids: readonly string[] = []): Rec
     if (POINT_FIELDS.includes(k) && typeof v === 'number') out[k] = ids[v] ?? String(v + 1);
     else if (k === 'bar' && typeof v === 'number') out[k] = v + 1;
     else if (typeof v === 'number') out[k] = number(v);
-    else out[k] = v === null ? '—' : quote(v);
+    else if (v === null) out[k] = '—';
+    else out[k] = LIBRARY_TEXT.includes(k) ? v : quote(v);
   }
   return out;
 }
