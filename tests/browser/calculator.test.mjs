@@ -158,3 +158,27 @@ test('j. Clear asks first: dismissed, nothing changes; accepted, both lists are 
   await page.reload();
   assert.equal(await page.getByTestId('points-a').inputValue(), '');
 });
+
+test('l. Error columns sort worst first on the first click, and focus stays on the sort button', async (t) => {
+  const { page } = await openApp(t, browser);
+  await page.getByTestId('residual-row').first().waitFor();
+  const column = (k) => page.getByTestId('residual-row').evaluateAll((rows, i) => rows.map((r) => Math.abs(parseFloat(r.querySelectorAll('[data-raw]')[i].textContent))), k);
+  const ids = () => page.getByTestId('residual-row').evaluateAll((rows) => rows.map((r) => r.dataset.id));
+  await page.getByTestId('sort-d').click();
+  await eventually(async () => assert.equal(await page.getByTestId('sort-d').locator('xpath=..').getAttribute('aria-sort'), 'descending'));
+  const d = await column(5);
+  assert.deepEqual(d, [...d].sort((p, q) => q - p), `|d| worst first: ${d}`);
+  assert.equal((await ids())[0], await cell(page, 'stat-worst'), 'the first row is the Summary\'s worst point');
+  assert.equal(await page.evaluate(() => document.activeElement?.dataset.testid), 'sort-d');
+  await page.keyboard.press('Enter');
+  await eventually(async () => assert.equal(await page.getByTestId('sort-d').locator('xpath=..').getAttribute('aria-sort'), 'ascending'));
+  const up = await column(5);
+  assert.deepEqual(up, [...up].sort((p, q) => p - q));
+  assert.equal(await page.evaluate(() => document.activeElement?.dataset.testid), 'sort-d');
+  await page.getByTestId('sort-dy').click();
+  await eventually(async () => assert.equal(await page.getByTestId('sort-dy').locator('xpath=..').getAttribute('aria-sort'), 'descending'));
+  const dy = await column(3);
+  assert.deepEqual(dy, [...dy].sort((p, q) => q - p), `|dy| worst first: ${dy}`);
+  await page.getByTestId('sort-order').click();
+  await eventually(async () => assert.deepEqual(await ids(), paper.ids));
+});
