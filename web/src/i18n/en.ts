@@ -182,7 +182,6 @@ const ui = {
   'bars.nominalLine': 'Nominal {nominal} ± {uncertainty} {unit}',
   'bars.nominalOnly': 'Nominal {nominal} {unit}',
   'bars.none': 'Paste bar-end coordinates to check the scale.',
-  'bars.noLengths': '{name}: no bar lengths, because it has no points named like the bar ends (bar1-a, bar1-b, …)',
   'bars.maxAbsError': 'Max |error|',
   'bars.ratio': 'Max |error| / nominal uncertainty',
   'bars.noFit': 'The scale-bar check needs a fit.',

@@ -183,7 +183,6 @@ export const zh: Catalogue = {
   'bars.nominalLine': '标称值 {nominal} ± {uncertainty} {unit}',
   'bars.nominalOnly': '标称值 {nominal} {unit}',
   'bars.none': '粘贴标准尺端点坐标以检验尺度。',
-  'bars.noLengths': '{name}：没有标准尺长度，因为其中没有按尺端命名的点（bar1-a、bar1-b…）',
   'bars.maxAbsError': '最大 |误差|',
   'bars.ratio': '最大 |误差| / 标称不确定度',
   'bars.noFit': '标准尺检验需要先得到转换结果。',

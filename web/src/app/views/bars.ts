@@ -50,10 +50,9 @@ function table(c: Ctx, check: BarCheck): HTMLElement[] {
     ...check.methods.map((m) => ({
       label: m.kind === 'external' ? data(m.name, 'user') : h('span', {}, t(`method.${m.kind}`)),
       s: m,
-      reason: m.lengths.every((l) => Number.isNaN(l)) ? t('bars.noLengths', { name: m.name }) : null,
+      reason: m.reason ? t('compare.failed', { name: m.name || t(`method.${m.kind as 'similarity'}`), message: errorText(t, m.reason) }) : null,
     })),
   ];
-  const maxAbs = (s: BarSummary) => Math.max(Math.abs(s.maxError), Math.abs(s.minError));
   const u = check.uncertainty;
   const summaryRow = (key: MessageKey, cell: (s: BarSummary) => string) =>
     h('tr', { class: 'summary-row' }, h('th', { attrs: { scope: 'row' } }, t(key)), columns.map((col) => h('td', { attrs: { colspan: 2 } }, data(cell(col.s)))));
@@ -76,8 +75,8 @@ function table(c: Ctx, check: BarCheck): HTMLElement[] {
           summaryRow('bars.maxError', (s) => signed(s.maxError * f, dec)),
           summaryRow('bars.minError', (s) => signed(s.minError * f, dec)),
           summaryRow('bars.range', (s) => fixed(s.range * f, dec)),
-          summaryRow('bars.maxAbsError', (s) => fixed(maxAbs(s) * f, dec)),
-          Number.isFinite(u) && u > 0 ? summaryRow('bars.ratio', (s) => fixed(maxAbs(s) / u, 2)) : null,
+          summaryRow('bars.maxAbsError', (s) => fixed(s.maxAbsError * f, dec)),
+          Number.isFinite(u) && u > 0 ? summaryRow('bars.ratio', (s) => fixed(s.uncertaintyRatio, 2)) : null,
         ),
       ),
     ),
