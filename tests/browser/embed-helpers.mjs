@@ -14,7 +14,7 @@ export const BUILT = {
   element: join(ROOT, 'web', 'dist', 'element', 'procrustes-calculator.js'),
   lib: join(ROOT, 'web', 'dist', 'lib', 'procrustes.js'),
 };
-export const paper = JSON.parse(readFileSync(join(ROOT, 'tests', 'golden', 'wang2014.json'), 'utf8'));
+export const paper = JSON.parse(readFileSync(join(ROOT, 'web', 'src', 'example', 'wang2014.json'), 'utf8'));
 /** S of the paper's example as the results table shows it (12 decimals). */
 export const SCALE_TEXT = '1.000012917551';
 

@@ -10,7 +10,7 @@ export const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 export const SINGLE = join(ROOT, 'web', 'dist', 'single', 'index.html');
 export const SINGLE_URL = pathToFileURL(SINGLE).href;
 export const VERSION = JSON.parse(readFileSync(join(ROOT, 'package.json'), 'utf8')).version;
-export const paper = JSON.parse(readFileSync(join(ROOT, 'tests', 'golden', 'wang2014.json'), 'utf8'));
+export const paper = JSON.parse(readFileSync(join(ROOT, 'web', 'src', 'example', 'wang2014.json'), 'utf8'));
 
 /** The paper's figures as the page shows them (µm, 1 decimal). */
 export const EXPECTED = {

@@ -1,7 +1,7 @@
 // Method comparison and the scale-bar check on the paper's points: external results that give
 // no common point, and methods that give no bar lengths, say why.
 import { describe, expect, it } from 'vitest';
-import paper from '../../tests/golden/wang2014.json';
+import paper from '../src/example/wang2014.json';
 import { parseBars } from '../src/lib/bars';
 import { compareMethods } from '../src/lib/compare';
 import { pairPoints } from '../src/lib/pairing';

@@ -1,7 +1,7 @@
 // CSV export cells: formula injection neutralised (OWASP), RFC 4180 quoting, and point lists that
 // parsePoints reads back exactly.
 import { describe, expect, it } from 'vitest';
-import paper from '../../tests/golden/wang2014.json';
+import paper from '../src/example/wang2014.json';
 import { csvCell, csvRow, pointsCsv } from '../src/lib/csv';
 import { parsePoints } from '../src/lib/parse';
 

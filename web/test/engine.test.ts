@@ -1,7 +1,7 @@
 // The engine (state → result) on the real wasm: the paper's figures against the independent fit
 // in tests/golden/wang2014.json, option fields, stage caches, externals, bars and other points.
 import { describe, expect, it } from 'vitest';
-import paper from '../../tests/golden/wang2014.json';
+import paper from '../src/example/wang2014.json';
 import { exampleState } from '../src/app/example';
 import { createEngine, modelOf, type Result, type Solved } from '../src/engine/pipeline';
 import { translator } from '../src/i18n/i18n';

@@ -1,7 +1,7 @@
 // Exports: the residual and other-points CSV neutralise formula triggers in user IDs, the result
 // JSON keeps every double, and the input hash follows the inputs.
 import { describe, expect, it } from 'vitest';
-import paper from '../../tests/golden/wang2014.json';
+import paper from '../src/example/wang2014.json';
 import { exampleState } from '../src/app/example';
 import { inputHash, othersCsv, residualCsv, resultJson, stringify } from '../src/app/exports';
 import { createEngine, type MovedPoint, type ResidualRow } from '../src/engine/pipeline';

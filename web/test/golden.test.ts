@@ -8,7 +8,7 @@ import type { Model, Statistics } from '../src/lib/types';
 
 const dir = join(__dirname, '../../tests/golden');
 const cases = readdirSync(dir)
-  .filter((f) => f.endsWith('.json') && f !== 'wang2014.json')
+  .filter((f) => f.endsWith('.json'))
   .map((f) => JSON.parse(readFileSync(join(dir, f), 'utf8')));
 
 const close = (what: string, got: number, want: number, tol: number) => {

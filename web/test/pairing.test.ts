@@ -1,6 +1,6 @@
 // Pairing two parsed lists into common points.
 import { describe, expect, it } from 'vitest';
-import paper from '../../tests/golden/wang2014.json';
+import paper from '../src/example/wang2014.json';
 import { ProcrustesError } from '../src/lib/errors';
 import { coordinates, pairPoints } from '../src/lib/pairing';
 import { parsePoints } from '../src/lib/parse';

@@ -1,6 +1,6 @@
 // Point-list parsing, on the paper's tables (Wang et al. 2014) in the formats users paste.
 import { describe, expect, it } from 'vitest';
-import paper from '../../tests/golden/wang2014.json';
+import paper from '../src/example/wang2014.json';
 import { ProcrustesError } from '../src/lib/errors';
 import { parsePoints } from '../src/lib/parse';
 

@@ -1,6 +1,6 @@
 // The facade against the real wasm, on the paper's data (Wang et al. 2014).
 import { describe, expect, it } from 'vitest';
-import paper from '../../tests/golden/wang2014.json';
+import paper from '../src/example/wang2014.json';
 import { applyTransform, fit, invert, score } from '../src/lib/solver';
 import { fromWasm, ProcrustesError } from '../src/lib/errors';
 

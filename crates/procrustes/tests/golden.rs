@@ -172,7 +172,6 @@ fn every_golden_case_matches_the_independent_solver() {
             (p.extension()? == "json")
                 .then(|| p.file_stem().unwrap().to_string_lossy().into_owned())
         })
-        .filter(|n| n != "wang2014")
         .collect();
     names.sort();
     assert!(names.len() >= 6, "golden cases found: {names:?}");

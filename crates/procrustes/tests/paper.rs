@@ -11,7 +11,7 @@ fn um(mm: f64) -> f64 {
 
 #[test]
 fn seven_parameter_fit_reproduces_the_printed_r_s_and_t() {
-    let g = common::load("wang2014");
+    let g = common::paper();
     let (a, b) = (common::points(&g["a"]), common::points(&g["b"]));
     let f = fit(&a, &b, &FitOptions::default()).unwrap();
     let t = f.transform;
@@ -53,7 +53,7 @@ fn seven_parameter_fit_reproduces_the_printed_r_s_and_t() {
 
 #[test]
 fn misprinted_entries_of_r_are_where_the_printed_matrix_is_not_orthonormal() {
-    let g = common::load("wang2014");
+    let g = common::paper();
     let r = common::matrix(&g["paper"]["rotation"]);
     let row_norm = |i: usize| r.row(i).norm();
     assert!((row_norm(0) - 1.0).abs() < 1e-8 && (row_norm(1) - 1.0).abs() < 1e-8);
@@ -66,7 +66,7 @@ fn misprinted_entries_of_r_are_where_the_printed_matrix_is_not_orthonormal() {
 
 #[test]
 fn table_5_and_the_summary_figures() {
-    let g = common::load("wang2014");
+    let g = common::paper();
     let (a, b) = (common::points(&g["a"]), common::points(&g["b"]));
     let f = fit(&a, &b, &FitOptions::default()).unwrap();
     let table5 = common::points(&g["paper"]["table5_seven_parameter"]);
@@ -99,7 +99,7 @@ fn table_5_and_the_summary_figures() {
 
 #[test]
 fn rigid_fit_gives_the_centre_method_mean_error() {
-    let g = common::load("wang2014");
+    let g = common::paper();
     let (a, b) = (common::points(&g["a"]), common::points(&g["b"]));
     let f = fit(&a, &b, &FitOptions::model(Model::Rigid)).unwrap();
     assert_eq!(f.transform.scale, 1.0);
@@ -113,7 +113,7 @@ fn rigid_fit_gives_the_centre_method_mean_error() {
 
 #[test]
 fn table_3_scored_as_an_external_result() {
-    let g = common::load("wang2014");
+    let g = common::paper();
     let a = common::points(&g["a"]);
     let vendor = common::points(&g["paper"]["table3_vendor"]);
     let (_, s) = score(&vendor, &a).unwrap();
@@ -133,7 +133,7 @@ fn table_3_scored_as_an_external_result() {
 
 #[test]
 fn agrees_with_the_independent_fit_of_the_reference_page() {
-    let g = common::load("wang2014");
+    let g = common::paper();
     let (a, b) = (common::points(&g["a"]), common::points(&g["b"]));
     let t = fit(&a, &b, &FitOptions::default()).unwrap().transform;
     let ind = &g["independent"];

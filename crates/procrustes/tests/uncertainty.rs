@@ -91,7 +91,7 @@ fn closed_form_sigmas(f: &Fit) -> Vec<f64> {
 
 #[test]
 fn closed_form_matches_a_numerical_jacobian_on_the_paper_data() {
-    let g = common::load("wang2014");
+    let g = common::paper();
     let (a, b) = (common::points(&g["a"]), common::points(&g["b"]));
     for model in [Model::Similarity, Model::Rigid, Model::FixedScale(1.00002)] {
         let f = fit(&a, &b, &FitOptions::model(model)).unwrap();
@@ -111,7 +111,7 @@ fn closed_form_matches_a_numerical_jacobian_on_the_paper_data() {
 #[test]
 fn rotation_matrix_and_quaternion_sigmas_match_a_cardan_propagation() {
     use procrustes::rotation::Quaternion;
-    let g = common::load("wang2014");
+    let g = common::paper();
     let (a, b) = (common::points(&g["a"]), common::points(&g["b"]));
     let f = fit(&a, &b, &FitOptions::default()).unwrap();
     let e0 = f.transform.cardan_angles();
@@ -177,7 +177,7 @@ fn rotation_matrix_and_quaternion_sigmas_match_a_cardan_propagation() {
 #[test]
 fn paper_sigmas_are_plausible_for_a_tracker() {
     // 9 points spread over ~8 m with σ0 ≈ 20 µm: sub-arcsecond rotations, ppm-level scale.
-    let g = common::load("wang2014");
+    let g = common::paper();
     let f = fit(
         &common::points(&g["a"]),
         &common::points(&g["b"]),

@@ -1,5 +1,5 @@
 // The paper's example (Wang et al. 2014, Tables 1-3): the state "Load example" restores.
-import paper from '../../../tests/golden/wang2014.json';
+import paper from '../example/wang2014.json';
 import type { T } from '../i18n/i18n';
 import { emptyState, type AppState } from '../state/state';
 

@@ -10,10 +10,19 @@ pub fn golden_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/golden")
 }
 
-pub fn load(name: &str) -> Value {
-    let path = golden_dir().join(format!("{name}.json"));
+fn read(path: PathBuf) -> Value {
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     serde_json::from_str(&text).unwrap()
+}
+
+pub fn load(name: &str) -> Value {
+    read(golden_dir().join(format!("{name}.json")))
+}
+
+/// The paper's example (Wang et al. 2014): the inputs the calculator's "Load example" shows, and
+/// the figures the paper prints. The product's example is the one source the tests read.
+pub fn paper() -> Value {
+    read(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../web/src/example/wang2014.json"))
 }
 
 pub fn points(v: &Value) -> Vec<[f64; 3]> {
