@@ -88,7 +88,7 @@ function output(c: Ctx): HTMLElement {
   const { t, result } = c;
   const el = h('div', { attrs: { 'data-testid': 'bars-output' } });
   const check = result.bars;
-  if (!check) el.append(h('p', { class: 'hint' }, t(c.state.bars.text.trim() && !result.fit?.ok ? 'bars.noFit' : 'bars.none')));
+  if (!check) el.append(h('p', { class: 'hint no-print' }, t(c.state.bars.text.trim() && !result.fit?.ok ? 'bars.noFit' : 'bars.none')));
   else if (!check.ok) el.append(h('p', { class: 'error' }, errorText(t, check.error)));
   else el.append(...table(c, check.value));
   return el;

@@ -23,7 +23,7 @@ function output(c: Ctx): HTMLElement {
   const el = h('div', { attrs: { 'data-testid': 'others-output' } });
   const moved = result.others;
   if (!moved) {
-    el.append(h('p', { class: 'hint' }, t(c.state.otherPoints.trim() && !result.fit?.ok ? 'others.noFit' : 'others.none')));
+    el.append(h('p', { class: 'hint no-print' }, t(c.state.otherPoints.trim() && !result.fit?.ok ? 'others.noFit' : 'others.none')));
     return el;
   }
   if (!moved.ok) {
