@@ -70,25 +70,26 @@ function fillStorage(page, floor) {
   }, floor);
 }
 
-test('a full storage: the failed save is reported, and after a reload the stale copy is named as such', async (t) => {
-  const { page } = await openApp(t, browser);
-  await page.getByTestId('points-a').fill(listWith('kept'));
-  await stored(page, 'kept');
-  // Room for the small stale mark, not for a bigger session.
-  await fillStorage(page, 256);
-  const typed = listWith('lost') + pointList(['extra'], [[1, 2, 3]]).repeat(40);
-  await page.getByTestId('points-a').fill(typed);
-  const failed = page.getByTestId('notice-save-failed');
-  await eventually(async () => assert.match(await failed.innerText(), /could not be stored.*storage is full/s));
-  assert.equal(await page.getByTestId('points-a').inputValue(), typed, 'the typed text stays in the pane');
-  assert.match(await storedMain(page), /kept/);
+for (const [room, floor] of [['room for a small mark', 256], ['not a byte left', 1]]) {
+  test(`a full storage (${room}): the failed save is reported, and after a reload the stale copy is named as such`, async (t) => {
+    const { page } = await openApp(t, browser);
+    await page.getByTestId('points-a').fill(listWith('kept'));
+    await stored(page, 'kept');
+    await fillStorage(page, floor);
+    const typed = listWith('lost') + pointList(['extra'], [[1, 2, 3]]).repeat(40);
+    await page.getByTestId('points-a').fill(typed);
+    const failed = page.getByTestId('notice-save-failed');
+    await eventually(async () => assert.match(await failed.innerText(), /could not be stored.*storage is full/s));
+    assert.equal(await page.getByTestId('points-a').inputValue(), typed, 'the typed text stays in the pane');
+    assert.match(await storedMain(page), /kept/);
 
-  await page.reload();
-  await page.getByTestId('points-a').waitFor();
-  const stale = page.getByTestId('notice-stale');
-  await eventually(async () => assert.match(await stale.innerText(), /This is the copy stored at .* could not be stored/s));
-  assert.match(await page.getByTestId('points-a').inputValue(), /^point, x, y, z\nkept,/);
-});
+    await page.reload();
+    await page.getByTestId('points-a').waitFor();
+    const stale = page.getByTestId('notice-stale');
+    await eventually(async () => assert.match(await stale.innerText(), /This is the copy stored at .* could not be stored/s));
+    assert.match(await page.getByTestId('points-a').inputValue(), /^point, x, y, z\nkept,/);
+  });
+}
 
 test('two tabs editing at once: neither tab\'s text is lost; the tab that was behind says so', async (t) => {
   const context = await newContext(browser);

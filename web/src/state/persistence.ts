@@ -135,7 +135,9 @@ export class Persistence {
       return { state: null, notice: { kind: 'unreadable', code: r.error.code } };
     }
     const stale = this.staleFlag();
-    return { state: r.value, notice: stale ? { kind: 'stale', savedAt: r.savedAt ?? '', failedAt: stale.failedAt } : null };
+    // A mark older than the copy (another tab saved since) no longer describes it.
+    const current = stale && r.savedAt !== undefined && r.savedAt > stale.failedAt;
+    return { state: r.value, notice: stale && !current ? { kind: 'stale', savedAt: r.savedAt ?? '', failedAt: stale.failedAt } : null };
   }
 
   /** Saves the state where this tab keeps it; returns the new status. */
@@ -217,6 +219,7 @@ export class Persistence {
     this.seq = meta.seq;
     this.mainText = text;
     this.remove(KEYS.stale);
+    this.sessionRemove(KEYS.stale);
     this.status = { kind: 'saved' };
     return this.status;
   }
@@ -235,15 +238,21 @@ export class Persistence {
 
   private failed(): PersistStatus {
     const at = this.now().toISOString();
-    // Tiny, so it usually fits where the session did not; the copy it marks stays readable.
-    if (this.status.kind !== 'detached') this.set(KEYS.stale, JSON.stringify({ failedAt: at }));
+    // Tiny, so it usually fits where the session did not; the copy it marks stays readable. A
+    // storage full to the last byte takes not even that: this tab's sessionStorage (a quota of
+    // its own, kept over a reload) holds it too.
+    if (this.status.kind !== 'detached') {
+      const mark = JSON.stringify({ failedAt: at });
+      this.set(KEYS.stale, mark);
+      this.sessionSet(KEYS.stale, mark);
+    }
     if (this.status.kind !== 'detached') this.status = { kind: 'failed', at };
     return this.status.kind === 'detached' ? { kind: 'failed', at } : this.status;
   }
 
   private staleFlag(): { failedAt: string } | null {
     try {
-      const v = JSON.parse(this.get(KEYS.stale) ?? 'null') as { failedAt?: unknown } | null;
+      const v = JSON.parse(this.get(KEYS.stale) ?? this.sessionGet(KEYS.stale) ?? 'null') as { failedAt?: unknown } | null;
       return v && typeof v.failedAt === 'string' ? { failedAt: v.failedAt } : null;
     } catch {
       return null;
