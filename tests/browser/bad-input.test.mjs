@@ -52,20 +52,25 @@ async function watchedPage(t, url) {
   };
 }
 
-/** Back to the paper's example, with default options, between cases. */
+/** Back to the paper's example, with default options, between cases (only what differs is set). */
 async function reset(page) {
-  await page.getByTestId('points-a').fill(A);
-  await page.getByTestId('points-b').fill(B);
-  await page.getByTestId('name-a').fill('Station A');
-  await page.getByTestId('model').selectOption('similarity');
-  await page.getByTestId('tolerance').fill('50');
-  await page.getByTestId('bar-nominal').fill('');
-  await page.getByTestId('bar-uncertainty').fill('');
-  await page.getByTestId('bar-points').fill('');
+  const set = async (testId, value) => {
+    const control = page.getByTestId(testId).first();
+    if ((await control.inputValue()) !== value) await control.fill(value);
+  };
+  await set('points-a', A);
+  await set('points-b', B);
+  await set('name-a', 'Station A');
+  if ((await page.getByTestId('model').inputValue()) !== 'similarity') await page.getByTestId('model').selectOption('similarity');
+  await set('tolerance', '50');
+  await set('bar-nominal', '');
+  await set('bar-uncertainty', '');
+  await set('bar-points', '');
   if ((await page.getByTestId('external-points').count()) === 0) await page.getByTestId('add-external').click();
-  await page.getByTestId('external-points').first().fill('');
-  for (const box of await page.getByTestId('in-fit').all()) if (!(await box.isChecked())) await box.check();
-  await page.getByTestId('notices').evaluate(async (el) => {
+  await set('external-points', '');
+  const unticked = page.locator('[data-testid="in-fit"]:not(:checked)');
+  while ((await unticked.count()) > 0) await unticked.first().check();
+  await page.getByTestId('notices').evaluate((el) => {
     for (const b of el.querySelectorAll('[data-testid="notice-dismiss"]')) b.click();
   });
   await eventually(async () => assert.equal(await page.getByTestId('stat-n').locator('[data-raw]').innerText(), '9 / 9'));
