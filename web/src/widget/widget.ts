@@ -1,6 +1,7 @@
 // The iframe widget: the compact calculator with its inputs from the URL fragment (share links),
 // re-read on every hashchange, and nothing stored. No fragment shows the paper's example; a
 // fragment that cannot be read says why and changes nothing. ?lang=zh|en picks the language.
+// The widget owns its document, so it sets the document's language and title as the page does.
 import '../styles.css';
 import '../embed/embed.css';
 import { App } from '../app/app';
@@ -13,7 +14,6 @@ if (root) {
   const app = new App(root, {
     languages: lang ? [lang] : (navigator.languages ?? [navigator.language]),
     version: __APP_VERSION__,
-    embedded: true,
     link: location.hash.length > 1 ? location.hash : undefined,
   });
   addEventListener('hashchange', () => {

@@ -120,7 +120,7 @@ export function errorChart(t: T, data: ChartData, o: ChartOptions, testId = 'cha
   const screen = h('div', { class: 'chart-screen no-print', attrs: { 'aria-hidden': 'true' } });
   const print = h('div', { class: 'chart-print print-only', attrs: { 'aria-hidden': 'true' } });
   const key = h('ul', { class: 'chart-key', attrs: { 'aria-hidden': 'true' } },
-    (['residuals.dx', 'residuals.dy', 'residuals.dz'] as const).map((k, i) => h('li', { class: 'print-only' }, h('span', { class: `swatch swatch-${i}` }), t(k))),
+    (['residuals.dx', 'residuals.dy', 'residuals.dz'] as const).map((k, i) => h('li', {}, h('span', { class: `swatch swatch-${i}` }), t(k))),
     o.tolerance > 0 ? h('li', {}, h('span', { class: 'swatch tolerance-line' }), t('chart.tolerance', { value: `${fixed(o.tolerance, o.decimals)} ${o.unit}` })) : null,
   );
   const element = h('figure', { class: 'chart', attrs: { 'data-testid': testId, role: 'img', 'aria-label': describe(t, data, o) } },

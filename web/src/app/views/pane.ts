@@ -90,12 +90,13 @@ function status(c: Ctx, i: number, outcome: Outcome<ParsedList> | null): HTMLEle
     return el;
   }
   const l = outcome.value;
+  const parts = [
+    t('pane.summary', { count: l.points.length, ids: t(l.hasIds ? 'pane.withIds' : 'pane.withoutIds'), separator: t(`separator.${l.separator}`) }),
+    l.headerLine !== null ? t('pane.headerLine', { line: l.headerLine }) : null,
+    l.decimalComma ? t('pane.decimalComma') : null,
+  ].filter((p) => p !== null);
   append(el, [
-    h('p', { class: 'ok parts' },
-      h('span', {}, t('pane.summary', { count: l.points.length, ids: t(l.hasIds ? 'pane.withIds' : 'pane.withoutIds'), separator: t(`separator.${l.separator}`) })),
-      l.headerLine !== null ? h('span', {}, t('pane.headerLine', { line: l.headerLine })) : null,
-      l.decimalComma ? h('span', {}, t('pane.decimalComma')) : null,
-    ),
+    h('p', { class: 'ok' }, parts.join(t('pane.partSeparator'))),
     l.notes.map((n) => h('p', { class: 'warn' }, warningText(t, n))),
   ]);
   return el;

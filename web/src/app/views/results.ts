@@ -137,7 +137,7 @@ function solvedView(c: Ctx, s: Solved, p: Pairing): HTMLElement[] {
       h('div', { class: 'block' },
         h('h3', {}, t('results.summary')),
         summaryTable(t, r.used, s.residualFactor, state.decimals, resUnit, [
-          worst ? stat(t, 'results.worst', h('span', {}, data(worst.id, 'id'), ' ', h('span', { attrs: { 'data-raw': true } }, '(', withUnit(fixed(worst.d, state.decimals), resUnit), ')')), 'stat-worst') : null,
+          worst ? stat(t, 'results.worst', h('span', {}, data(worst.id, 'id'), ' ', t('results.worstD', { d: fixed(worst.d, state.decimals), unit: resUnit })), 'stat-worst') : null,
           stat(t, 'results.used', data(`${r.used.count} / ${r.all.count}`), 'stat-n'),
           stat(t, 'results.redundancy', data(String(r.redundancy)), 'stat-r', { p: r.parameterCount }),
           stat(t, 'results.sigma0', withUnit(fixed(r.sigma0 * s.residualFactor, state.decimals), resUnit), 'stat-sigma0'),
