@@ -69,7 +69,12 @@ async function reset(page) {
   if ((await page.getByTestId('external-points').count()) === 0) await page.getByTestId('add-external').click();
   await set('external-points', '');
   const unticked = page.locator('[data-testid="in-fit"]:not(:checked)');
-  while ((await unticked.count()) > 0) await unticked.first().check();
+  // click, not check(): the table is redrawn after each tick, and `.first()` of this locator then
+  // names the next unticked box, which check() would take for its own failed click.
+  for (let n = await unticked.count(); n > 0; n = await unticked.count()) {
+    await unticked.first().click();
+    await eventually(async () => assert.ok((await unticked.count()) < n));
+  }
   await page.getByTestId('notices').evaluate((el) => {
     for (const b of el.querySelectorAll('[data-testid="notice-dismiss"]')) b.click();
   });
@@ -332,7 +337,7 @@ test('opened files: refused with the reason, the text there unchanged', async (t
     await reset(page);
     const state = { frames: [{ name: 'A', text: A }, { name: 'B', text: B }], excluded: [...paper.ids] };
     await page.getByTestId('session-file').setInputFiles({ name: 'none.json', mimeType: 'application/json', buffer: Buffer.from(session(state)) });
-    await says(page.getByTestId('residuals-error'), /every point is out of the fit|only 0 are ticked/);
+    await says(page.getByTestId('residuals-error'), /none is ticked/);
     assert.equal(await page.getByTestId('residual-row').count(), 9);
     assert.equal(await page.getByTestId('points-a').inputValue(), A);
     clean();

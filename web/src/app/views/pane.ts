@@ -96,7 +96,8 @@ function status(c: Ctx, i: number, outcome: Outcome<ParsedList> | null): HTMLEle
     l.decimalComma ? t('pane.decimalComma') : null,
   ].filter((p) => p !== null);
   append(el, [
-    h('p', { class: 'ok' }, parts.join(t('pane.partSeparator'))),
+    // Each part and separator its own catalogue text, read as one sentence.
+    h('p', { class: 'ok' }, parts.flatMap((p, k) => [k > 0 ? h('span', { attrs: { 'data-raw': true } }, t('pane.partSeparator')) : null, h('span', {}, p)])),
     l.notes.map((n) => h('p', { class: 'warn' }, warningText(t, n))),
   ]);
   return el;
