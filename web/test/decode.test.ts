@@ -1,8 +1,8 @@
 // Opened files: the encodings point lists come in, and the wrong files users pick.
 import { describe, expect, it } from 'vitest';
 import { decodeFile } from '../src/lib/decode';
-import { ProcrustesError } from '../src/lib/errors';
 import { parsePoints } from '../src/lib/parse';
+import { failure } from './helpers';
 
 const TEXT = 'Pt,X,Y,Z\nÅ1,1.5,2,3\n点2,4,5,6\n';
 
@@ -16,16 +16,6 @@ function utf16(text: string, bigEndian: boolean, bom: boolean): Uint8Array {
 
 const bytes = (...b: number[]) => Uint8Array.from(b);
 const utf8 = (text: string) => new TextEncoder().encode(text);
-
-function failure(f: () => unknown): ProcrustesError {
-  try {
-    f();
-  } catch (e) {
-    expect(e).toBeInstanceOf(ProcrustesError);
-    return e as ProcrustesError;
-  }
-  throw new Error('expected a ProcrustesError');
-}
 
 describe('decodeFile', () => {
   it.each([

@@ -8,22 +8,13 @@ import { decodeFile } from '../src/lib/decode';
 import { ProcrustesError } from '../src/lib/errors';
 import { pairPoints } from '../src/lib/pairing';
 import { parseNumber, parsePoints } from '../src/lib/parse';
+import { failure } from './helpers';
 
 interface Case {
   input: string;
   code: string;
   line?: number;
   column?: number;
-}
-
-function failure(f: () => unknown): ProcrustesError {
-  try {
-    f();
-  } catch (e) {
-    expect(e).toBeInstanceOf(ProcrustesError);
-    return e as ProcrustesError;
-  }
-  throw new Error('expected a ProcrustesError');
 }
 
 function checkLocation(e: ProcrustesError, { line, column }: Case): void {

@@ -1,19 +1,8 @@
 // Point-list parsing, on the paper's tables (Wang et al. 2014) in the formats users paste.
 import { describe, expect, it } from 'vitest';
 import paper from '../src/example/wang2014.json';
-import { ProcrustesError } from '../src/lib/errors';
 import { parsePoints } from '../src/lib/parse';
-
-/** The ProcrustesError that f throws. */
-function failure(f: () => unknown): ProcrustesError {
-  try {
-    f();
-  } catch (e) {
-    expect(e).toBeInstanceOf(ProcrustesError);
-    return e as ProcrustesError;
-  }
-  throw new Error('expected a ProcrustesError');
-}
+import { failure } from './helpers';
 
 const fails = (text: string) => failure(() => parsePoints(text));
 const first = (text: string) => parsePoints(text).points[0].xyz;

@@ -16,19 +16,6 @@ fn model(v: &Value) -> Model {
     }
 }
 
-fn tag(w: &Warning) -> &'static str {
-    match w {
-        Warning::Reflection { .. } => "reflection",
-        Warning::WeakGeometry { .. } => "weak_geometry",
-        Warning::SmallSpread { .. } => "small_spread",
-        Warning::GimbalLock => "gimbal_lock",
-        Warning::LargeScale { .. } => "large_scale",
-        Warning::DuplicatePoint { .. } => "duplicate_point",
-        Warning::DiagnosticsSkipped { .. } => "diagnostics_skipped",
-        _ => "other",
-    }
-}
-
 fn close(what: &str, got: f64, want: f64, tol: f64) {
     assert!(
         (got - want).abs() <= tol,
@@ -150,7 +137,7 @@ fn check_case(g: &Value) -> Fit {
         Some(want) => sigma(&format!("{name} σS"), u.scale_ppm.unwrap(), want),
         None => assert_eq!(u.scale_ppm, None, "{name}"),
     }
-    let mut tags: Vec<&str> = f.warnings.iter().map(tag).collect();
+    let mut tags: Vec<&str> = f.warnings.iter().map(Warning::code).collect();
     tags.sort();
     let mut want: Vec<&str> = g["expected_warnings"]
         .as_array()
