@@ -59,6 +59,7 @@
 #![warn(missing_docs)]
 
 mod diagnostics;
+pub mod distributions;
 mod error;
 mod fit;
 mod geometry;
