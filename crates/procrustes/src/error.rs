@@ -157,6 +157,81 @@ pub enum Error {
         /// `det R`.
         determinant: f64,
     },
+    /// A covariance list and the point lists differ in length.
+    CovarianceCountMismatch {
+        /// The frame whose covariances were given.
+        frame: Frame,
+        /// Number of covariances given.
+        covariances: usize,
+        /// Number of common points.
+        points: usize,
+    },
+    /// The in-fit flags and the point lists differ in length.
+    InFitCountMismatch {
+        /// Number of flags given.
+        flags: usize,
+        /// Number of common points.
+        points: usize,
+    },
+    /// A covariance element is NaN or infinite.
+    NonFiniteCovariance {
+        /// The frame of the covariance.
+        frame: Frame,
+        /// Index of the point.
+        point: usize,
+    },
+    /// A covariance is not symmetric.
+    AsymmetricCovariance {
+        /// The frame of the covariance.
+        frame: Frame,
+        /// Index of the point.
+        point: usize,
+    },
+    /// A covariance has a negative eigenvalue (a variance below 0 in some direction).
+    NegativeCovariance {
+        /// The frame of the covariance.
+        frame: Frame,
+        /// Index of the point.
+        point: usize,
+        /// The smallest eigenvalue.
+        eigenvalue: f64,
+    },
+    /// A point in the fit has a singular combined covariance `C_A + S²·R·C_B·Rᵀ`, typically
+    /// because it is exact in both frames, so it cannot be weighted.
+    SingularCovariance {
+        /// Index of the point.
+        point: usize,
+    },
+    /// A held parameter's value is not allowed (not finite, or a scale that is not a positive
+    /// factor).
+    InvalidLock {
+        /// The parameter's name: `tx`, `ty`, `tz`, `εX`, `εY`, `εZ` or `S`.
+        parameter: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// The centre point of the translation is not one of the common points.
+    CentreOutOfRange {
+        /// Index given.
+        point: usize,
+        /// Number of common points.
+        points: usize,
+    },
+    /// The free parameters leave no redundancy: `3·points ≤ free`.
+    NoRedundancy {
+        /// Points in the fit.
+        points: usize,
+        /// Free parameters.
+        free: usize,
+    },
+    /// The rigorous adjustment did not converge within the iteration limit.
+    NotConverged {
+        /// Iterations taken.
+        iterations: usize,
+        /// The last step, relative to the convergence tolerance's scale (see
+        /// [`crate::adjust`](crate::adjust())).
+        change: f64,
+    },
 }
 
 impl Frame {
@@ -218,6 +293,16 @@ impl Error {
             Error::NonFiniteTransform => "non_finite_transform",
             Error::NotOrthonormal { .. } => "not_orthonormal",
             Error::ReflectionMatrix { .. } => "reflection_matrix",
+            Error::CovarianceCountMismatch { .. } => "covariance_count_mismatch",
+            Error::InFitCountMismatch { .. } => "in_fit_count_mismatch",
+            Error::NonFiniteCovariance { .. } => "non_finite_covariance",
+            Error::AsymmetricCovariance { .. } => "asymmetric_covariance",
+            Error::NegativeCovariance { .. } => "negative_covariance",
+            Error::SingularCovariance { .. } => "singular_covariance",
+            Error::InvalidLock { .. } => "invalid_lock",
+            Error::CentreOutOfRange { .. } => "centre_out_of_range",
+            Error::NoRedundancy { .. } => "no_redundancy",
+            Error::NotConverged { .. } => "not_converged",
         }
     }
 
@@ -258,6 +343,44 @@ impl Error {
             Error::NonFiniteBarEnd { bar } => vec![("bar", Index(bar))],
             Error::NotOrthonormal { deviation } => vec![("deviation", Float(deviation))],
             Error::ReflectionMatrix { determinant } => vec![("determinant", Float(determinant))],
+            Error::CovarianceCountMismatch {
+                frame,
+                covariances,
+                points,
+            } => vec![
+                ("frame", Text(frame.name())),
+                ("covariances", Count(covariances)),
+                ("points", Count(points)),
+            ],
+            Error::InFitCountMismatch { flags, points } => {
+                vec![("flags", Count(flags)), ("points", Count(points))]
+            }
+            Error::NonFiniteCovariance { frame, point }
+            | Error::AsymmetricCovariance { frame, point } => {
+                vec![("frame", Text(frame.name())), ("point", Index(point))]
+            }
+            Error::NegativeCovariance {
+                frame,
+                point,
+                eigenvalue,
+            } => vec![
+                ("frame", Text(frame.name())),
+                ("point", Index(point)),
+                ("eigenvalue", Float(eigenvalue)),
+            ],
+            Error::SingularCovariance { point } => vec![("point", Index(point))],
+            Error::InvalidLock { parameter, value } => {
+                vec![("parameter", Text(parameter)), ("value", Float(value))]
+            }
+            Error::CentreOutOfRange { point, points } => {
+                vec![("point", Index(point)), ("points", Count(points))]
+            }
+            Error::NoRedundancy { points, free } => {
+                vec![("points", Count(points)), ("free", Count(free))]
+            }
+            Error::NotConverged { iterations, change } => {
+                vec![("iterations", Count(iterations)), ("change", Float(change))]
+            }
             Error::AllWeightsZero
             | Error::IndeterminateRotation
             | Error::NoBars
@@ -367,6 +490,42 @@ mod tests {
             Error::NonFiniteTransform,
             Error::NotOrthonormal { deviation: 1.0 },
             Error::ReflectionMatrix { determinant: -1.0 },
+            Error::CovarianceCountMismatch {
+                frame: Frame::B,
+                covariances: 2,
+                points: 5,
+            },
+            Error::InFitCountMismatch {
+                flags: 1,
+                points: 4,
+            },
+            Error::NonFiniteCovariance {
+                frame: Frame::A,
+                point: 0,
+            },
+            Error::AsymmetricCovariance {
+                frame: Frame::B,
+                point: 1,
+            },
+            Error::NegativeCovariance {
+                frame: Frame::A,
+                point: 2,
+                eigenvalue: -1e-6,
+            },
+            Error::SingularCovariance { point: 3 },
+            Error::InvalidLock {
+                parameter: "S",
+                value: 0.0,
+            },
+            Error::CentreOutOfRange {
+                point: 9,
+                points: 4,
+            },
+            Error::NoRedundancy { points: 2, free: 7 },
+            Error::NotConverged {
+                iterations: 50,
+                change: 3.5,
+            },
         ];
         for e in &all {
             match e {
@@ -391,7 +550,17 @@ mod tests {
                 | Error::TransformScale { .. }
                 | Error::NonFiniteTransform
                 | Error::NotOrthonormal { .. }
-                | Error::ReflectionMatrix { .. } => {}
+                | Error::ReflectionMatrix { .. }
+                | Error::CovarianceCountMismatch { .. }
+                | Error::InFitCountMismatch { .. }
+                | Error::NonFiniteCovariance { .. }
+                | Error::AsymmetricCovariance { .. }
+                | Error::NegativeCovariance { .. }
+                | Error::SingularCovariance { .. }
+                | Error::InvalidLock { .. }
+                | Error::CentreOutOfRange { .. }
+                | Error::NoRedundancy { .. }
+                | Error::NotConverged { .. } => {}
             }
         }
         all

@@ -58,6 +58,7 @@
 #![allow(clippy::needless_range_loop)]
 #![warn(missing_docs)]
 
+pub mod adjust;
 mod diagnostics;
 pub mod distributions;
 mod error;
@@ -74,6 +75,9 @@ mod statistics;
 pub mod uncertainty;
 mod warning;
 
+pub use adjust::{
+    adjust, transform_point, AdjustOptions, Adjustment, Centre, Cov3, Locks, PARAMETER_COUNT,
+};
 pub use error::{Axis, Error, Frame};
 pub use fit::{fit, Fit, FitOptions, DIAGNOSTICS_LIMIT};
 pub use message::{Details, Value};

@@ -1,0 +1,95 @@
+//! The result of an adjustment and the propagation of its uncertainty to new points.
+
+use nalgebra::{Matrix3, SMatrix, Vector3};
+
+use super::options::{Cov3, PARAMETER_COUNT};
+use crate::Similarity;
+
+/// The rigorous adjustment `B → A`, `a = S·R·(b − c_B) + c_A + t`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Adjustment {
+    /// The transform `a = S·R·b + T`.
+    pub transform: Similarity,
+    /// tx, ty, tz (length), εX, εY, εZ (degrees), S (factor); held ones at their value.
+    pub parameters: [f64; PARAMETER_COUNT],
+    /// Which parameters were estimated.
+    pub free: [bool; PARAMETER_COUNT],
+    /// The cofactor matrix `Q_xx` of the parameters for an a-priori σ0 = 1, in the units of
+    /// `parameters` (length², degree², …); rows and columns of held parameters are 0.
+    pub cofactor: [[f64; PARAMETER_COUNT]; PARAMETER_COUNT],
+    /// The centre `c_A` of the translation parameters.
+    pub centre_a: [f64; 3],
+    /// The centre `c_B` of the translation parameters.
+    pub centre_b: [f64; 3],
+    /// Gauss–Helmert steps taken.
+    pub iterations: usize,
+    /// `r = 3·n_fit − free`.
+    pub redundancy: usize,
+    /// `Ω = Σ eᵢᵀ·Cᵢ⁻¹·eᵢ` over the points in the fit.
+    pub omega: f64,
+    /// `eᵢ = S·R·bᵢ + T − aᵢ` of every point.
+    pub residuals: Vec<[f64; 3]>,
+    /// `Pᵢ = Cᵢ⁻¹`, `Cᵢ = C_Aᵢ + S²·R·C_Bᵢ·Rᵀ` at the final S, R, of every point (zero for a point
+    /// out of the fit whose `Cᵢ` is singular).
+    pub weights: Vec<Cov3>,
+    /// In the fit `Q_êᵢ = Cᵢ − Jᵢ·Q_xx·Jᵢᵀ`; out of the fit `Cᵢ + Jᵢ·Q_xx·Jᵢᵀ` (prediction).
+    pub residual_cofactors: Vec<Cov3>,
+    /// `diag(Q_êᵢ·Pᵢ)` per coordinate of the points in the fit (they sum to r); 0 out of it.
+    pub redundancy_numbers: Vec<[f64; 3]>,
+    /// Whether each point was in the fit.
+    pub in_fit: Vec<bool>,
+}
+
+impl Adjustment {
+    /// The correlation matrix of the parameters; 0 in the rows and columns of held parameters,
+    /// 1 on the diagonal of free ones.
+    pub fn correlation(&self) -> [[f64; PARAMETER_COUNT]; PARAMETER_COUNT] {
+        let q = &self.cofactor;
+        let sd: [f64; PARAMETER_COUNT] = core::array::from_fn(|k| q[k][k].max(0.0).sqrt());
+        core::array::from_fn(|i| {
+            core::array::from_fn(|j| {
+                let d = sd[i] * sd[j];
+                if d > 0.0 {
+                    (q[i][j] / d).clamp(-1.0, 1.0)
+                } else {
+                    0.0
+                }
+            })
+        })
+    }
+
+    /// The a-posteriori standard deviation of unit weight, `σ̂0 = √(Ω/r)`.
+    pub fn sigma0(&self) -> f64 {
+        (self.omega / self.redundancy as f64).sqrt()
+    }
+}
+
+pub(crate) type Mat7 = SMatrix<f64, PARAMETER_COUNT, PARAMETER_COUNT>;
+pub(crate) type Jac = SMatrix<f64, 3, PARAMETER_COUNT>;
+
+pub(crate) fn to_cov(m: &Matrix3<f64>) -> Cov3 {
+    core::array::from_fn(|i| core::array::from_fn(|j| m[(i, j)]))
+}
+
+pub(crate) fn from_cov(c: &Cov3) -> Matrix3<f64> {
+    Matrix3::from_fn(|i, j| c[i][j])
+}
+
+/// Carries a point measured in B into A with its covariance
+/// `Jx·(s0²·Q_xx)·Jxᵀ + S²·R·C_b·Rᵀ`; pass `variance_factor` = s0² (1 when the σ are known a
+/// priori, σ̂0² when estimated).
+pub fn transform_point(
+    adj: &Adjustment,
+    b: [f64; 3],
+    cov_b: &Cov3,
+    variance_factor: f64,
+) -> ([f64; 3], Cov3) {
+    let t = &adj.transform;
+    let p = t.apply(b);
+    let sr = t.rotation * t.scale;
+    let cb = sr * from_cov(cov_b) * sr.transpose();
+    let j = super::normals::jacobian(adj, &Vector3::from(b));
+    let q = Mat7::from_fn(|i, k| adj.cofactor[i][k]);
+    let c = j * q * j.transpose() * variance_factor + cb;
+    (p, to_cov(&c))
+}
