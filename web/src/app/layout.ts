@@ -14,6 +14,7 @@ import { pane } from './views/pane';
 import { reportAppendix, reportHeader } from './views/report';
 import { residuals } from './views/residuals';
 import { results } from './views/results';
+import { vectors } from './views/vectors';
 
 /** The per-axis chart of the fit, under the residual table. */
 const chart: Section = {
@@ -52,6 +53,7 @@ export function pageSections(): Section[] {
         results,
         residuals,
         chart,
+        vectors,
         comparison,
         bars,
         others,

@@ -134,6 +134,11 @@ const ui = {
   'chart.tolerance': 'Tolerance ±{value}',
   'chart.summary': 'Per-axis residuals of {count, plural, one {# point} other {# points}}; largest dx {x}, dy {y}, dz {z}.',
 
+  'vectors.title': 'Residual vectors',
+  'vectors.caption': 'The common points at their A coordinates, each with its residual B′ − A drawn {factor} times its true length.',
+  'vectors.plan': 'Plan (x, y)',
+  'vectors.elevation': 'Elevation (x, z)',
+  'vectors.key': 'Filled: in the fit; hollow with a dashed arrow: out of the fit; red: the worst point in the fit.',
   'others.title': 'Transform other points',
   'others.input': 'Points measured in B (ID, x, y, z)',
   'others.result': 'Points in A',

@@ -135,6 +135,11 @@ export const zh: Catalogue = {
   'chart.tolerance': '容差 ±{value}',
   'chart.summary': '{count} 个点的各轴残差；dx 最大 {x}，dy 最大 {y}，dz 最大 {z}。',
 
+  'vectors.title': '残差矢量图',
+  'vectors.caption': '公共点按其 A 坐标绘制，残差 B′ − A 的箭头放大 {factor} 倍。',
+  'vectors.plan': '平面 (x, y)',
+  'vectors.elevation': '立面 (x, z)',
+  'vectors.key': '实心：参与计算；空心虚线箭头：未参与计算；红色：参与计算的点中最差的点。',
   'others.title': '转换其他点',
   'others.input': '在 B 中测得的点 (点号, x, y, z)',
   'others.result': '转换到 A 中的点',

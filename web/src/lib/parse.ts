@@ -15,6 +15,8 @@ export interface ParsedPoint {
   id: string | null;
   xyz: [number, number, number];
   line: number;
+  /** σx, σy, σz in the list's length unit, when the list has σ columns; otherwise null. */
+  sigma: [number, number, number] | null;
 }
 
 /** An observation that does not stop the parse; its message is the catalogue's `warning.<code>`. */
@@ -26,6 +28,8 @@ export interface ParseNote {
 export interface ParsedList {
   points: ParsedPoint[];
   hasIds: boolean;
+  /** Whether the header names σx, σy and σz columns with values (every point then has `sigma`). */
+  hasSigma: boolean;
   /** The detected header row's fields, or null. */
   header: string[] | null;
   /** The physical line (1-based) taken as the header, or null. */
@@ -221,11 +225,13 @@ export function parsePoints(text: string): ParsedList {
   const { header, data } = splitHeader(rows, separator, numbers);
   if (data.length === 0) throw noData();
   checkColumns(header ? [header, ...data] : data, separator);
-  const { xyz, id } = layout(header, data, numbers, separator);
+  const { xyz, id, sigma } = layout(header, data, numbers, separator);
   const ids = id === null ? null : readIds(data, id);
+  const sigmaLine = sigma === null ? undefined : data.find((r) => sigma.some((c) => r.fields[c] !== ''))?.line;
   const points = data.map(({ line, fields }, i): ParsedPoint => {
     const [x, y, z] = xyz.map((c) => numbers.read(fields[c], line, c + 1));
-    return { id: ids?.[i] ?? null, xyz: [x, y, z], line };
+    const s = sigma === null || sigmaLine === undefined ? null : readSigma(fields, sigma, line, sigmaLine, numbers);
+    return { id: ids?.[i] ?? null, xyz: [x, y, z], line, sigma: s };
   });
   const notes: ParseNote[] = [];
   if (header === null && separator === 'comma' && id === 0 && xyz[0] === 1) {
@@ -241,6 +247,7 @@ export function parsePoints(text: string): ParsedList {
   return {
     points,
     hasIds: ids !== null,
+    hasSigma: sigmaLine !== undefined,
     header: header?.fields ?? null,
     headerLine: header?.line ?? null,
     separator,
@@ -250,10 +257,59 @@ export function parsePoints(text: string): ParsedList {
 }
 
 const AXIS = /^([xyz])(?![a-z0-9])/i;
+// σ of an axis: `sx`, `s_x`, `σx`, `σ(x)`, `sigma_x`, `ux`, `u(x)`, `std_x`, `sd_x`, `stdev x`, with
+// any unit suffix (`sx [mm]`).
+const SIGMA_AXIS = /^(?:σ|sigma|s|u|std|stdev|stddev|sd)[ _.\-]?(?:\(\s*([xyz])\s*\)|([xyz])(?![a-z0-9]))/i;
+
+/** The axis a header name gives the σ of, or null. */
+export function sigmaAxis(name: string): 'x' | 'y' | 'z' | null {
+  const m = SIGMA_AXIS.exec(name);
+  return m === null ? null : ((m[1] ?? m[2]).toLowerCase() as 'x' | 'y' | 'z');
+}
+
+/** One row's σx, σy, σz: every cell filled, each a positive finite number. */
+function readSigma(fields: string[], columns: number[], line: number, sigmaLine: number, numbers: NumberReader): [number, number, number] {
+  const [sx, sy, sz] = columns.map((c) => {
+    const text = fields[c];
+    const column = c + 1;
+    if (text === '') throw new ProcrustesError('sigma_missing', { line, column, sigmaLine });
+    let v: number;
+    try {
+      v = numbers.read(text, line, column);
+    } catch (e) {
+      // `n/a`, `-`, `?` in a σ cell: the σ is missing, not the coordinate.
+      if (e instanceof ProcrustesError && e.code === 'missing_value') throw new ProcrustesError('sigma_missing', { line, column, sigmaLine });
+      throw e;
+    }
+    if (!(v > 0)) throw new ProcrustesError('sigma_not_positive', { line, column, text });
+    return v;
+  });
+  return [sx, sy, sz];
+}
+
+/** The σx, σy, σz columns a header names (0-based): null without any, an error with only some. */
+function sigmaColumns(header: Row): number[] | null {
+  const columns = (['x', 'y', 'z'] as const).map((a) => header.fields.findIndex((n) => sigmaAxis(n) === a));
+  const found = columns.filter((c) => c >= 0);
+  if (found.length === 0) return null;
+  if (found.length < 3) {
+    const first = Math.min(...found);
+    const missing = ['x', 'y', 'z'].filter((_, k) => columns[k] < 0).map((a) => `σ${a}`).join(', ');
+    throw new ProcrustesError('sigma_columns', { line: header.line, column: first + 1, text: header.fields[first], missing });
+  }
+  return columns;
+}
 const ID_NAME = /^(?:id|point|pt|name|label|n[or](?![a-z])|点)/i;
 
-/** Which fields hold x, y, z and the ID (0-based). */
-function layout(header: Row | null, data: Row[], numbers: NumberReader, separator: Separator): { xyz: number[]; id: number | null } {
+interface Layout {
+  xyz: number[];
+  id: number | null;
+  /** The σx, σy, σz columns, or null. */
+  sigma: number[] | null;
+}
+
+/** Which fields hold x, y, z, the ID and the σ (0-based). */
+function layout(header: Row | null, data: Row[], numbers: NumberReader, separator: Separator): Layout {
   const { line, fields } = header ?? data[0];
   const count = fields.length;
   if (count < 3) {
@@ -262,10 +318,12 @@ function layout(header: Row | null, data: Row[], numbers: NumberReader, separato
   const names = header?.fields ?? [];
   const xyz = ['x', 'y', 'z'].map((a) => names.findIndex((n) => AXIS.exec(n)?.[1].toLowerCase() === a));
   if (xyz.every((c) => c >= 0)) {
-    const others = names.map((_, i) => i).filter((i) => !xyz.includes(i));
-    return { xyz, id: count === 4 ? others[0] : (others.find((i) => ID_NAME.test(names[i])) ?? null) };
+    const sigma = sigmaColumns(header as Row);
+    const others = names.map((_, i) => i).filter((i) => !xyz.includes(i) && !sigma?.includes(i));
+    const id = others.length === 1 ? others[0] : (others.find((i) => ID_NAME.test(names[i])) ?? null);
+    return { xyz, id, sigma };
   }
-  if (count === 3) return { xyz: [0, 1, 2], id: null };
+  if (count === 3) return { xyz: [0, 1, 2], id: null, sigma: null };
   if (count > 4) {
     const text = separator === 'comma' ? groupedNumber(fields) : null;
     if (text !== null) throw new ProcrustesError('thousands_separator', { line, text });
@@ -273,7 +331,7 @@ function layout(header: Row | null, data: Row[], numbers: NumberReader, separato
   }
   const byName = names.findIndex((n) => ID_NAME.test(n));
   const id = byName >= 0 ? byName : guessIdColumn(data, numbers);
-  return { xyz: [0, 1, 2, 3].filter((c) => c !== id), id };
+  return { xyz: [0, 1, 2, 3].filter((c) => c !== id), id, sigma: null };
 }
 
 /** The first field, unless it is always a number and the last mostly is not (`x,y,z,name`). */
