@@ -29,6 +29,7 @@ const chart: Section = {
       dx: Float64Array.from(rows, (r) => r.dx),
       dy: Float64Array.from(rows, (r) => r.dy),
       dz: Float64Array.from(rows, (r) => r.dz),
+      inFit: rows.map((r) => r.inFit),
     };
     const unit = c.t(`units.${unitSlug(c.state.residualUnit)}`);
     const handle = errorChart(c.t, data, { title: h('span', {}, c.t('chart.title')), unit, tolerance: c.result.tolerance, decimals: c.state.decimals, range: chartRange([data], c.result.tolerance) });

@@ -131,6 +131,7 @@ const ui = {
   'chart.title': 'Per-axis errors',
   'chart.axis': 'Error ({unit})',
   'chart.point': 'Point',
+  'chart.outOfFit': '|d| out of the fit',
   'chart.tolerance': 'Tolerance ±{value}',
   'chart.summary': 'Per-axis residuals of {count, plural, one {# point} other {# points}}; largest dx {x}, dy {y}, dz {z}.',
 

@@ -132,6 +132,7 @@ export const zh: Catalogue = {
   'chart.title': '各轴误差',
   'chart.axis': '误差 ({unit})',
   'chart.point': '点号',
+  'chart.outOfFit': '未参与计算点的 |d|',
   'chart.tolerance': '容差 ±{value}',
   'chart.summary': '{count} 个点的各轴残差；dx 最大 {x}，dy 最大 {y}，dz 最大 {z}。',
 

@@ -35,11 +35,22 @@ function numberText(v: number, decimals?: number): string {
 
 /**
  * A point list as CSV, `id,x,y,z` with a header and CRLF line ends (RFC 4180), that parsePoints
- * reads back with the same IDs and, when `decimals` is omitted, bit-identical coordinates.
+ * reads back with the same IDs and, when `decimals` is omitted, bit-identical coordinates. When a
+ * point has `sigma`, the list gets `sx,sy,sz` columns, always written exactly (a σ of 0.004
+ * rounded to 2 decimals would read back as 0); a point without one then has empty σ cells,
+ * which parsePoints refuses by line.
  */
-export function pointsCsv(points: readonly { id: string; xyz: readonly [number, number, number] }[], decimals?: number): string {
-  const rows = points.map((p) => [csvCell(p.id), ...p.xyz.map((v) => numberText(v, decimals))].join(','));
-  return ['id,x,y,z', ...rows].map((r) => `${r}\r\n`).join('');
+export function pointsCsv(
+  points: readonly { id: string; xyz: readonly [number, number, number]; sigma?: readonly [number, number, number] | null }[],
+  decimals?: number,
+): string {
+  const withSigma = points.some((p) => p.sigma != null);
+  const rows = points.map((p) => {
+    const cells = [csvCell(p.id), ...p.xyz.map((v) => numberText(v, decimals))];
+    if (withSigma) cells.push(...(p.sigma?.map((v) => numberText(v)) ?? ['', '', '']));
+    return cells.join(',');
+  });
+  return [withSigma ? 'id,x,y,z,sx,sy,sz' : 'id,x,y,z', ...rows].map((r) => `${r}\r\n`).join('');
 }
 
 /** The ID as written before csvCell neutralised it: one leading apostrophe before a trigger goes. */

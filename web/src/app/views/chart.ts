@@ -13,6 +13,8 @@ export interface ChartData {
   dx: Float64Array;
   dy: Float64Array;
   dz: Float64Array;
+  /** Points out of the fit are drawn apart (their |d| hollow, no bars) and do not set the scale. */
+  inFit: boolean[];
 }
 
 export interface ChartOptions {
@@ -25,15 +27,35 @@ export interface ChartOptions {
   range: number;
 }
 
-/** Half-height that shows every residual and the tolerance, with a margin. */
+/** Half-height that shows every residual of the points in the fit (and their |d|) and the
+ * tolerance, with a margin. */
 export function chartRange(sets: ChartData[], tolerance: number): number {
   let m = tolerance;
-  for (const s of sets) for (const arr of [s.dx, s.dy, s.dz]) for (const v of arr) if (Number.isFinite(v)) m = Math.max(m, Math.abs(v));
+  for (const s of sets) {
+    s.ids.forEach((_, i) => {
+      if (!s.inFit[i]) return;
+      const d = Math.hypot(s.dx[i], s.dy[i], s.dz[i]);
+      if (Number.isFinite(d)) m = Math.max(m, d);
+    });
+  }
   return m > 0 ? m * 1.15 : 1;
 }
 
-/** dx, dy, dz; the same colours are in styles.css for the key. */
+/** The four columns drawn: bars of dx, dy, dz and |d| of the points in the fit, and the |d| of
+ * points out of the fit, held inside the scale so they stay visible. */
+function columns(data: ChartData, range: number): Float64Array[] {
+  const n = data.ids.length;
+  const pick = (arr: Float64Array) => Float64Array.from({ length: n }, (_, i) => (data.inFit[i] ? arr[i] : NaN));
+  const d = Float64Array.from({ length: n }, (_, i) => Math.hypot(data.dx[i], data.dy[i], data.dz[i]));
+  const dIn = Float64Array.from(d, (v, i) => (data.inFit[i] ? v : NaN));
+  const dOut = Float64Array.from(d, (v, i) => (data.inFit[i] ? NaN : Math.min(v, range * 0.97)));
+  return [pick(data.dx), pick(data.dy), pick(data.dz), dIn, dOut];
+}
+
+/** dx, dy, dz, |d| and out of the fit; the same colours are in styles.css for the key. */
 const COLORS = ['#1f5fa8', '#d0731d', '#2e8b57'];
+const D_COLOR = '#1b1f24';
+const OUT_COLOR = '#8a939c';
 const BAR = 0.26;
 /** Width of the y axis at screen scale; styles.css indents the title by it to centre it over the plot. */
 const Y_AXIS = 60;
@@ -65,6 +87,7 @@ function build(t: T, data: ChartData, o: ChartOptions, target: HTMLElement, scal
     ctx.strokeStyle = '#b00020';
     ctx.lineWidth = 1.5 * scale * uPlot.pxRatio;
     ctx.setLineDash([6 * scale * uPlot.pxRatio, 4 * scale * uPlot.pxRatio]);
+    // Drawn at +tolerance for |d| and at ±tolerance for the components it bounds.
     for (const v of [o.tolerance, -o.tolerance]) {
       const y = u.valToPos(v, 'y', true);
       ctx.beginPath();
@@ -91,10 +114,12 @@ function build(t: T, data: ChartData, o: ChartOptions, target: HTMLElement, scal
         series(t('residuals.dx'), 0),
         series(t('residuals.dy'), 1),
         series(t('residuals.dz'), 2),
+        { label: t('residuals.d'), stroke: D_COLOR, width: 0, value, points: { show: true, size: 7 * scale, fill: D_COLOR, stroke: D_COLOR }, paths: () => null },
+        { label: t('chart.outOfFit'), stroke: OUT_COLOR, width: 0, value, points: { show: true, size: 7 * scale, fill: '#fff', stroke: OUT_COLOR, width: 1.5 * scale }, paths: () => null },
       ],
       hooks: { draw: [tolerance] },
     },
-    [xs, data.dx, data.dy, data.dz] as unknown as uPlot.AlignedData,
+    [xs, ...columns(data, o.range)] as unknown as uPlot.AlignedData,
     target,
   );
 }
@@ -121,6 +146,8 @@ export function errorChart(t: T, data: ChartData, o: ChartOptions, testId = 'cha
   const print = h('div', { class: 'chart-print print-only', attrs: { 'aria-hidden': 'true' } });
   const key = h('ul', { class: 'chart-key', attrs: { 'aria-hidden': 'true' } },
     (['residuals.dx', 'residuals.dy', 'residuals.dz'] as const).map((k, i) => h('li', {}, h('span', { class: `swatch swatch-${i}` }), t(k))),
+    h('li', {}, h('span', { class: 'swatch swatch-d' }), t('residuals.d')),
+    data.inFit.some((x) => !x) ? h('li', {}, h('span', { class: 'swatch swatch-out' }), t('chart.outOfFit')) : null,
     o.tolerance > 0 ? h('li', {}, h('span', { class: 'swatch tolerance-line' }), t('chart.tolerance', { value: `${fixed(o.tolerance, o.decimals)} ${o.unit}` })) : null,
   );
   const element = h('figure', { class: 'chart', attrs: { 'data-testid': testId, role: 'img', 'aria-label': describe(t, data, o) } },

@@ -84,7 +84,7 @@ function output(c: Ctx): HTMLElement {
   const ids = result.pairing.value.pairs.map((p) => p.id);
   const sets: ChartData[] = cmp.methods.map((m) => {
     const col = (k: number) => Float64Array.from(ids, (_, i) => m.residuals[3 * i + k] * factor);
-    return { ids, dx: col(0), dy: col(1), dz: col(2) };
+    return { ids, dx: col(0), dy: col(1), dz: col(2), inFit: fit.report.inFit };
   });
   const range = chartRange(sets, result.tolerance);
   const charts = cmp.methods.map((m, i) => errorChart(t, sets[i], { title: methodLabel(t, m), unit, tolerance: result.tolerance, decimals: dec, range }, `compare-chart-${i}`));

@@ -59,10 +59,14 @@ function panel(d: VectorData, axes: [number, number], title: string, k: number, 
   const [u, v] = axes;
   const xs = d.ids.map((_, i) => d.at[3 * i + u]);
   const ys = d.ids.map((_, i) => d.at[3 * i + v]);
-  const span = Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys)) || 1;
-  const scale = Math.min((W - 2 * PAD) / span, (H - 2 * PAD) / span);
-  const cx = (Math.max(...xs) + Math.min(...xs)) / 2;
-  const cy = (Math.max(...ys) + Math.min(...ys)) / 2;
+  // The panel holds the points and the arrow tips.
+  const tipX = xs.map((x, i) => x + k * d.residuals[3 * i + u]);
+  const tipY = ys.map((y, i) => y + k * d.residuals[3 * i + v]);
+  const [x0, x1] = [Math.min(...xs, ...tipX), Math.max(...xs, ...tipX)];
+  const [y0, y1] = [Math.min(...ys, ...tipY), Math.max(...ys, ...tipY)];
+  const scale = Math.min((W - 2 * PAD) / (x1 - x0 || 1), (H - 2 * PAD) / (y1 - y0 || 1));
+  const cx = (x0 + x1) / 2;
+  const cy = (y0 + y1) / 2;
   const X = (x: number) => W / 2 + (x - cx) * scale;
   const Y = (y: number) => H / 2 - (y - cy) * scale;
   const svg = el('svg', { viewBox: `0 0 ${W} ${H}`, width: W, height: H, class: 'vectors', role: 'img', 'aria-label': title });
@@ -72,15 +76,12 @@ function panel(d: VectorData, axes: [number, number], title: string, k: number, 
   svg.append(el('text', { x: W - 8, y: H - 8, 'text-anchor': 'end', class: 'vector-axis' }, `${axisName(u)} →`));
   svg.append(el('text', { x: 8, y: H - 8, class: 'vector-axis' }, `↑ ${axisName(v)}`));
   d.ids.forEach((id, i) => {
-    const x0 = X(xs[i]);
-    const y0 = Y(ys[i]);
-    const x1 = X(xs[i] + k * d.residuals[3 * i + u]);
-    const y1 = Y(ys[i] + k * d.residuals[3 * i + v]);
+    const [px, py, qx, qy] = [X(xs[i]), Y(ys[i]), X(tipX[i]), Y(tipY[i])];
     const used = d.inFit[i];
     const colour = i === d.worst ? '#b00020' : used ? '#1f5fa8' : '#8a939c';
-    svg.append(el('line', { x1: x0, y1: y0, x2: x1, y2: y1, stroke: colour, 'stroke-width': 1.6, 'stroke-dasharray': used ? 'none' : '4 3', 'marker-end': `url(#${used ? (i === d.worst ? ids.worst : ids.fit) : ids.out})` }));
-    svg.append(el('circle', { cx: x0, cy: y0, r: 3, fill: used ? colour : '#fff', stroke: colour, 'stroke-width': 1.2 }));
-    if (label(i)) svg.append(el('text', { x: x0 + 5, y: y0 - 5, class: i === d.worst ? 'vector-worst' : 'vector-label' }, id));
+    svg.append(el('line', { x1: px, y1: py, x2: qx, y2: qy, stroke: colour, 'stroke-width': 1.6, 'stroke-dasharray': used ? 'none' : '4 3', 'marker-end': `url(#${used ? (i === d.worst ? ids.worst : ids.fit) : ids.out})` }));
+    svg.append(el('circle', { cx: px, cy: py, r: 3, fill: used ? colour : '#fff', stroke: colour, 'stroke-width': 1.2 }));
+    if (label(i)) svg.append(el('text', { x: px + 5, y: py - 5, class: i === d.worst ? 'vector-worst' : 'vector-label' }, id));
   });
   const defs = el('defs', {});
   for (const [name, colour] of [['fit', '#1f5fa8'], ['worst', '#b00020'], ['out', '#8a939c']] as const) {
