@@ -98,44 +98,44 @@ class Problem:
         it = iter(x)
         return [next(it) if f else v for f, v in zip(self.free, self.locks)]
 
-    def parts(self, p):
-        """S, R, T of the full parameter vector p."""
-        r, s = cardan(p[3], p[4], p[5]), p[6]
+    def parts(self, p, r=None):
+        """S, R, T of the full parameter vector p (R from its angles unless given)."""
+        r, s = r or cardan(p[3], p[4], p[5]), p[6]
         rc = mv(r, self.cB)
         return s, r, [self.cA[k] + p[k] - s * rc[k] for k in range(3)]
 
-    def residuals(self, p):
-        s, r, t = self.parts(p)
-        return [[s * q for q in mv(r, bi)] for bi in self.b], s, r, t
+    def e(self, p, r=None):
+        s, r, t = self.parts(p, r)
+        moved = [mv(r, bi) for bi in self.b]
+        return [[s * moved[i][k] + t[k] - self.a[i][k] for k in range(3)] for i in range(len(self.a))]
 
-    def e(self, p):
-        moved, s, r, t = self.residuals(p)
-        return [[moved[i][k] + t[k] - self.a[i][k] for k in range(3)] for i in range(len(self.a))]
-
-    def covs(self, p):
-        s, r = p[6], cardan(p[3], p[4], p[5])
+    def covs(self, p, r=None):
+        s, r = p[6], r or cardan(p[3], p[4], p[5])
         if self.b_exact:
             return [m for m in self.ca]
         rt = mt(r)
         return [madd(self.ca[i], [[s * s * x for x in row] for row in mm(mm(r, self.cb[i]), rt)])
                 for i in range(len(self.a))]
 
-    def objective(self, x):
+    def objective(self, x, rotation=None):
+        """J at the free parameters x; `rotation` maps p to R instead of the Cardan angles."""
         p = self.full(x)
-        e, c = self.e(p), self.covs(p)
+        r = rotation(p) if rotation else None
+        e, c = self.e(p, r), self.covs(p, r)
         return sum(dot(e[i], mv(minv(c[i]), e[i])) for i in range(len(e)) if self.fit[i])
 
 
-def newton(prob, x0, log):
+def newton(prob, x0, log, rotation=None):
     """Minimises J by Newton's method with central-difference gradient and Hessian."""
     x, n, h = list(x0), len(x0), H_NEWTON
-    jx = prob.objective(x)
+    objective = (lambda y: prob.objective(y, rotation))
+    jx = objective(x)
     for it in range(1, 60):
         def f(*steps):
             y = list(x)
             for j, d in steps:
                 y[j] += d
-            return prob.objective(y)
+            return objective(y)
         fp = [f((j, h)) for j in range(n)]
         fm = [f((j, -h)) for j in range(n)]
         g = [(fp[j] - fm[j]) / (2 * h) for j in range(n)]
@@ -149,7 +149,7 @@ def newton(prob, x0, log):
         lam = mpf(1)
         while True:  # step halving guards the first steps from a far start; it never bites later
             y = [x[j] + lam * step[j] for j in range(n)]
-            jy = prob.objective(y)
+            jy = objective(y)
             if jy <= jx or lam < mpf('1e-6'):
                 break
             lam /= 2
@@ -159,6 +159,32 @@ def newton(prob, x0, log):
         if size < mpf('1e-32'):
             return x, it, g
     raise RuntimeError('Newton did not converge')
+
+
+def quaternion_matrix(v):
+    """R of the unit quaternion (sqrt(1 - |v|^2), v)."""
+    x, y, z = v
+    w = mpmath.sqrt(1 - x * x - y * y - z * z)
+    return [[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]]
+
+
+def quaternion_check(prob, start, ex):
+    """Re-minimises J with the rotation as a quaternion's vector part in place of the Cardan
+    angles (slots 3..5), from the same perturbed start; S, R, T must agree."""
+    r0 = cardan(*[mpf(v) for v in start[3:6]])
+    w = mpmath.sqrt(1 + r0[0][0] + r0[1][1] + r0[2][2]) / 2
+    v0 = [(r0[2][1] - r0[1][2]) / (4 * w), (r0[0][2] - r0[2][0]) / (4 * w), (r0[1][0] - r0[0][1]) / (4 * w)]
+    x0 = [mpf(v) for v in start[:3]] + v0 + [mpf(start[6])]
+    x0 = [v for j, v in enumerate(x0) if prob.free[j]]
+    x, _, _ = newton(prob, x0, [], rotation=lambda p: quaternion_matrix(p[3:6]))
+    p = prob.full(x)
+    s, r, t = prob.parts(p, quaternion_matrix(p[3:6]))
+    d = max([abs(s - ex['scale'])] + [abs(r[i][j] - ex['rotation'][i][j]) for i in range(3) for j in range(3)]
+            + [abs(t[k] - ex['translation'][k]) / 1e4 for k in range(3)])
+    assert d < mpf('1e-25'), d
+    return float(d)
 
 
 def analyse(prob, x):
@@ -332,7 +358,10 @@ def build(name, description, rng, *, truth, n=12, cov_a='tracker', cov_b='tracke
     log = []
     x, iterations, grad = newton(prob, x0, log)
     ex = analyse(prob, x)
+    rotation_free = all(prob.free[3:6])
     case['solver'] = {
+        'quaternion_check': (quaternion_check(prob, start, ex) if rotation_free else
+                             'not run: angles are locked, so the Cardan parametrisation is the model'),
         'newton_iterations': iterations,
         'last_step': log[-1][2],
         'gradient_at_solution': float(max(abs(g) for g in grad)) if grad else 0.0,
@@ -346,9 +375,14 @@ def main():
     rng = random.Random(20251216)
     here = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'adjust')
     os.makedirs(here, exist_ok=True)
-    tol = {'translation': 2e-8, 'angle_deg': 2e-10, 'scale': 2e-12, 'residual': 2e-9,
-           'omega_relative': 1e-7, 'cofactor_relative': 1e-6, 'redundancy_number': 1e-7,
-           'w': 1e-5, 'test_3d_relative': 1e-5}
+    # The reference is exact to ~1e-25 (Newton's last steps are ~1e-46, the quaternion re-fit
+    # agrees to 1e-29), so the tolerances are those of a double-precision solver with margin:
+    # coordinates of ~5e3 mm carry ~1e-12 mm of rounding. They are tight enough to tell the
+    # minimum of J from the fixed point of a Gauss-Helmert iteration that linearises at the
+    # observed instead of the adjusted B coordinates (up to 3e-7 mm, 3e-9 deg, 2e-10 in S here).
+    tol = {'translation': 1e-9, 'angle_deg': 1e-11, 'scale': 1e-13, 'residual': 1e-10,
+           'omega_relative': 1e-9, 'cofactor_relative': 1e-7, 'redundancy_number': 1e-9,
+           'w': 1e-7, 'test_3d_relative': 1e-7}
     cases = []
 
     c, _ = build('anisotropic-both',
