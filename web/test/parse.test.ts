@@ -54,8 +54,8 @@ describe('the paper tables', () => {
     const text = '点号\tX\tY\tZ\n1\t2 062.218 5\t-433.710 0\t-324.091 3\n2\t2 179.175 0\t-1 428.320 0\t-310.958 1';
     const list = parsePoints(text);
     expect(list.points).toEqual([
-      { id: '1', xyz: [2062.2185, -433.71, -324.0913], line: 2 },
-      { id: '2', xyz: [2179.175, -1428.32, -310.9581], line: 3 },
+      { id: '1', xyz: [2062.2185, -433.71, -324.0913], line: 2, sigma: null },
+      { id: '2', xyz: [2179.175, -1428.32, -310.9581], line: 3, sigma: null },
     ]);
     expect(list.header).toEqual(['点号', 'X', 'Y', 'Z']);
     expect(list.separator).toBe('tab');
@@ -206,7 +206,7 @@ describe('lines', () => {
 describe('headers', () => {
   it('finds x, y and z by name with unit suffixes, in any order', () => {
     const list = parsePoints('Z [mm];Point;x_mm;Y(mm)\n3;P1;1;2');
-    expect(list.points).toEqual([{ id: 'P1', xyz: [1, 2, 3], line: 2 }]);
+    expect(list.points).toEqual([{ id: 'P1', xyz: [1, 2, 3], line: 2, sigma: null }]);
     expect(list.header).toEqual(['Z [mm]', 'Point', 'x_mm', 'Y(mm)']);
   });
 
@@ -224,11 +224,11 @@ describe('headers', () => {
   });
 
   it('takes the fourth column as the ID when the header names the other three', () => {
-    expect(parsePoints('x;y;z;remark\n1;2;3;0,01').points[0]).toEqual({ id: '0,01', xyz: [1, 2, 3], line: 2 });
+    expect(parsePoints('x;y;z;remark\n1;2;3;0,01').points[0]).toEqual({ id: '0,01', xyz: [1, 2, 3], line: 2, sigma: null });
   });
 
   it('has no IDs with extra columns but no ID column', () => {
-    expect(parsePoints('x;y;z;sigma;t\n1;2;3;0,01;20').points[0]).toEqual({ id: null, xyz: [1, 2, 3], line: 2 });
+    expect(parsePoints('x;y;z;sigma;t\n1;2;3;0,01;20').points[0]).toEqual({ id: null, xyz: [1, 2, 3], line: 2, sigma: null });
   });
 
   it('takes the ID column by name when the axes are not named', () => {
