@@ -219,13 +219,14 @@ def analyse(prob, x):
     red = 3 * n_fit - m
     out = {'redundancy_numbers': [], 'w': [], 'test_3d': [], 'residual_cofactors': []}
     for i in range(n):
-        if not prob.fit[i]:
-            for k in out:
-                out[k].append(None)
-            continue
         ji = jac[i]
         jqj = [[sum(ji[r][q] * qxx[q, s] * ji[cc][s] for q in range(m) for s in range(m)) for cc in range(3)]
                for r in range(3)]
+        if not prob.fit[i]:  # a predicted residual: cofactor C + A Q A^T, no tests
+            out['residual_cofactors'].append(madd(c[i], jqj))
+            for k in ('redundancy_numbers', 'w', 'test_3d'):
+                out[k].append(None)
+            continue
         qe = msub(c[i], jqj)
         qep = mm(qe, pw[i])
         pqp = mm(pw[i], qep)
@@ -421,7 +422,7 @@ def main():
     c, _ = build('locked-fixed-scale',
                  'Fixed scale: S locked at 1 + 20 ppm (temperature compensation), translation and '
                  'rotation free, centroid centre over the points in the fit; P9 is out of the fit (its '
-                 'residual is predicted, its tests are null).', rng,
+                 'residual is predicted, with cofactor C + A Q A^T; its tests are null).', rng,
                  truth=(1 + 20e-6, (-1.1, 0.9, -47.0), [3300.0, 2900.0, 120.0]),
                  locks=(None,) * 6 + (1 + 20e-6,), in_fit=in_fit, tol=tol)
     cases.append(c)
