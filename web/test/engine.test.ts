@@ -6,7 +6,7 @@ import { exampleState } from '../src/app/example';
 import { createEngine, modelOf, type Result, type Solved } from '../src/engine/pipeline';
 import { translator } from '../src/i18n/i18n';
 import { applyTransform } from '../src/lib/solver';
-import { emptyState, type AppState } from '../src/state/state';
+import { emptyState, type AppState, emptyUncertainty } from '../src/state/state';
 
 const um = 1000;
 const example = (): AppState => exampleState(translator('en'));
@@ -269,14 +269,14 @@ describe('inputs that give no fit', () => {
 
   it('a frame that does not parse reports its code; the other frame still parses', () => {
     const base = example();
-    const r = createEngine()({ ...base, frames: [base.frames[0], { name: '', text: 'P1,1,2,3\nP2,4,5\n' }] });
+    const r = createEngine()({ ...base, frames: [base.frames[0], { name: '', text: 'P1,1,2,3\nP2,4,5\n', uncertainty: emptyUncertainty() }] });
     expect(r.frames[0]?.ok).toBe(true);
     expect(r.frames[1]?.ok === false && r.frames[1].error.code).toBe('columns');
     expect(r.pairing).toBeNull();
   });
 
   it('lists without a common ID give a pairing failure', () => {
-    const r = createEngine()({ ...emptyState(), frames: [{ name: '', text: 'a,0,0,0\nb,1,0,0\nc,0,1,0\n' }, { name: '', text: 'A,0,0,0\nB,1,0,0\nC,0,1,0\n' }] });
+    const r = createEngine()({ ...emptyState(), frames: [{ name: '', text: 'a,0,0,0\nb,1,0,0\nc,0,1,0\n', uncertainty: emptyUncertainty() }, { name: '', text: 'A,0,0,0\nB,1,0,0\nC,0,1,0\n', uncertainty: emptyUncertainty() }] });
     expect(r.pairing).toEqual({ ok: false, error: { code: 'no_common_points', details: { countA: 3, countB: 3, ignoringCase: 3 } } });
     expect(r.fit).toBeNull();
   });

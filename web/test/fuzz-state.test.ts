@@ -8,7 +8,7 @@ import { LENGTH_UNITS, RESIDUAL_UNITS } from '../src/lib/units';
 import type { Outcome } from '../src/state/outcome';
 import { readSession, SESSION_FORMAT, toSession } from '../src/state/session';
 import { decodeShare, encodeShare } from '../src/state/share';
-import { emptyState, MAX_DECIMALS, MODEL_KINDS, SCALE_UNITS, SORT_COLUMNS, validateState, type AppState } from '../src/state/state';
+import { ANGLE_UNITS, CENTRE_KINDS, emptyState, MAX_DECIMALS, MODEL_KINDS, PARAMETERS, SCALE_UNITS, SORT_COLUMNS, UNCERTAINTY_KINDS, validateState, type AppState } from '../src/state/state';
 
 const RUNS = { numRuns: 300 };
 
@@ -27,8 +27,24 @@ const userText = fc.oneof(
   fc.constantFrom('', '<script>alert(1)</script>', '"\'\\', '🛰 站 2', '\u202e\u200b\ufeff', '=HYPERLINK("x")', '__proto__', '\r\n\t'),
 );
 
+const frameArb = fc.record({
+  name: userText,
+  text: userText,
+  uncertainty: fc.record({
+    kind: fc.constantFrom(...UNCERTAINTY_KINDS),
+    sigma: userText,
+    unit: fc.constantFrom(...RESIDUAL_UNITS),
+    distanceA: userText,
+    distanceB: userText,
+    angleH: userText,
+    angleV: userText,
+    angleUnit: fc.constantFrom(...ANGLE_UNITS),
+    position: userText,
+  }),
+});
+
 const stateArb: fc.Arbitrary<AppState> = fc.record({
-  frames: fc.tuple(fc.record({ name: userText, text: userText }), fc.record({ name: userText, text: userText })).map(([a, b]) => [a, b]),
+  frames: fc.tuple(frameArb, frameArb).map(([a, b]) => [a, b]),
   inputUnit: fc.constantFrom(...LENGTH_UNITS),
   residualUnit: fc.constantFrom(...RESIDUAL_UNITS),
   decimals: fc.integer({ min: 0, max: MAX_DECIMALS }),
@@ -41,6 +57,10 @@ const stateArb: fc.Arbitrary<AppState> = fc.record({
   otherPoints: userText,
   externals: fc.array(fc.record({ name: userText, text: userText }), { maxLength: 3 }),
   bars: fc.record({ text: userText, nominal: userText, uncertainty: userText }),
+  locks: fc.record({ held: fc.array(fc.boolean(), { minLength: PARAMETERS.length, maxLength: PARAMETERS.length }), values: fc.array(userText, { minLength: PARAMETERS.length, maxLength: PARAMETERS.length }) }),
+  centre: fc.record({ kind: fc.constantFrom(...CENTRE_KINDS), point: userText }),
+  statistics: fc.record({ alpha: userText, alpha0: userText, beta: userText, snooping: fc.boolean() }),
+  verdict: fc.record({ meanError: userText, barRatio: userText }),
 });
 
 const FIELDS = [...Object.keys(emptyState()), 'a', 'b', '__proto__', 'constructor', 'toString', 'x'];

@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { guardedStorage, KEYS, Persistence, type StorageLike } from '../src/state/persistence';
 import { readSession } from '../src/state/session';
-import { emptyState, type AppState } from '../src/state/state';
+import { emptyState, emptyUncertainty, type AppState } from '../src/state/state';
 
 class MapStorage implements StorageLike {
   readonly map = new Map<string, string>();
@@ -55,7 +55,7 @@ class QuotaStorage extends MapStorage {
   }
 }
 
-const withText = (a: string, b = ''): AppState => ({ ...emptyState(), frames: [{ name: 'A', text: a }, { name: 'B', text: b }] });
+const withText = (a: string, b = ''): AppState => ({ ...emptyState(), frames: [{ name: 'A', text: a, uncertainty: emptyUncertainty() }, { name: 'B', text: b, uncertainty: emptyUncertainty() }] });
 const X = withText('X1,1,2,3\nX2,4,5,6\n', 'tab one');
 const Y = withText('Y1,7,8,9\nY2,1,1,1\n', 'tab two');
 

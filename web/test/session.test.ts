@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { exampleState } from '../src/app/example';
 import { translator } from '../src/i18n/i18n';
 import { readSession, SESSION_FORMAT, SESSION_VERSION, stateOfVersion, toSession } from '../src/state/session';
-import { emptyState, type AppState } from '../src/state/state';
+import { emptyState, type AppState, emptyUncertainty } from '../src/state/state';
 
 const example = exampleState(translator('en'));
 const file = (v: Record<string, unknown>) => JSON.stringify({ format: SESSION_FORMAT, ...v });
@@ -25,8 +25,8 @@ describe('toSession / readSession', () => {
     const s: AppState = {
       ...emptyState(),
       frames: [
-        { name: '<img src=x onerror=alert(1)> "A" \'quoted\'', text: 'P1;1,5;2;3\r\nP2;4;5;6\n' },
-        { name: '站 2 🛰 \u202e', text: '\tx\\y\u0000' },
+        { name: '<img src=x onerror=alert(1)> "A" \'quoted\'', text: 'P1;1,5;2;3\r\nP2;4;5;6\n', uncertainty: emptyUncertainty() },
+        { name: '站 2 🛰 \u202e', text: '\tx\\y\u0000', uncertainty: emptyUncertainty() },
       ],
       otherPoints: '=1+1,0,0,0',
     };
@@ -59,7 +59,7 @@ describe('toSession / readSession', () => {
 
   it('stateOfVersion checks as readSession does', () => {
     expect(stateOfVersion(undefined, 2)).toEqual({ ok: false, error: { code: 'session_no_state', details: {} } });
-    expect(stateOfVersion({ a: { name: 'x', text: '' } }, 1)).toEqual({ ok: true, value: { ...emptyState(), frames: [{ name: 'x', text: '' }, { name: '', text: '' }] } });
+    expect(stateOfVersion({ a: { name: 'x', text: '' } }, 1)).toEqual({ ok: true, value: { ...emptyState(), frames: [{ name: 'x', text: '', uncertainty: emptyUncertainty() }, { name: '', text: '', uncertainty: emptyUncertainty() }] } });
   });
 });
 

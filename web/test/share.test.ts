@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { exampleState } from '../src/app/example';
 import { translator } from '../src/i18n/i18n';
 import { decodeShare, encodeShare, isShareFragment, SHARE_LIMIT } from '../src/state/share';
-import { emptyState, type AppState } from '../src/state/state';
+import { emptyState, type AppState, emptyUncertainty } from '../src/state/state';
 
 const b64url = (text: string) => Buffer.from(text, 'utf8').toString('base64url');
 const example = exampleState(translator('en'));
@@ -21,8 +21,8 @@ describe('encodeShare / decodeShare', () => {
     const s: AppState = {
       ...emptyState(),
       frames: [
-        { name: '基准 <b>&"\'</b><script>alert(1)</script>', text: 'P1;1,5;2;3\r\nP2;4;5;6\n' },
-        { name: '站 2 🛰 👩‍🔬 \u202e\u200b', text: '"quoted, id",1,2,3\n' },
+        { name: '基准 <b>&"\'</b><script>alert(1)</script>', text: 'P1;1,5;2;3\r\nP2;4;5;6\n', uncertainty: emptyUncertainty() },
+        { name: '站 2 🛰 👩‍🔬 \u202e\u200b', text: '"quoted, id",1,2,3\n', uncertainty: emptyUncertainty() },
       ],
       model: 'fixed_scale',
       fixedScale: '12.5',
@@ -48,8 +48,8 @@ describe('encodeShare / decodeShare', () => {
   it('returns null when the inputs are too large for a link', () => {
     const row = (i: number) => `P${i},${1000 + i}.1234,${2000 + i}.5678,${300 + i}.9012`;
     const text = Array.from({ length: 400 }, (_, i) => row(i)).join('\n');
-    expect(encodeShare({ ...emptyState(), frames: [{ name: '', text }, { name: '', text }] })).toBeNull();
-    const small = encodeShare({ ...emptyState(), frames: [{ name: '', text: text.slice(0, 2000) }, { name: '', text: '' }] });
+    expect(encodeShare({ ...emptyState(), frames: [{ name: '', text, uncertainty: emptyUncertainty() }, { name: '', text, uncertainty: emptyUncertainty() }] })).toBeNull();
+    const small = encodeShare({ ...emptyState(), frames: [{ name: '', text: text.slice(0, 2000), uncertainty: emptyUncertainty() }, { name: '', text: '', uncertainty: emptyUncertainty() }] });
     expect(small).not.toBeNull();
     expect(small!.length).toBeLessThanOrEqual(SHARE_LIMIT);
   });
@@ -67,7 +67,7 @@ describe('s1 links (version 1) still decode', () => {
     const v1 = { a: { name: 'A', text: '1,0,0,0' }, b: { name: 'B', text: '1,1,1,1' }, tolerance: 0.03, residualUnit: 'mm', decimals: 3 };
     expect(decodeShare(`s1.${b64url(JSON.stringify(v1))}`)).toEqual({
       ok: true,
-      value: { ...emptyState(), frames: [v1.a, v1.b], tolerance: { text: '0.03', unit: 'mm' }, residualUnit: 'mm', decimals: 3 },
+      value: { ...emptyState(), frames: [{ ...v1.a, uncertainty: emptyUncertainty() }, { ...v1.b, uncertainty: emptyUncertainty() }], tolerance: { text: '0.03', unit: 'mm' }, residualUnit: 'mm', decimals: 3 },
     });
   });
 

@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { exampleState } from '../src/app/example';
 import { translator } from '../src/i18n/i18n';
-import { emptyState, FRAME_COUNT, frameLetter, MAX_DECIMALS, migrateV1, validateState } from '../src/state/state';
+import { emptyState, FRAME_COUNT, frameLetter, MAX_DECIMALS, migrateV1, validateState, emptyUncertainty } from '../src/state/state';
 
 const example = exampleState(translator('en'));
 
@@ -34,7 +34,7 @@ describe('validateState accepts', () => {
         decimals: 3,
         tolerance: { text: '12', unit: 'µm' },
         sort: { column: 'order', descending: true },
-        frames: [{ name: '', text: '1,2,3' }, { name: '', text: '' }],
+        frames: [{ name: '', text: '1,2,3', uncertainty: emptyUncertainty() }, { name: '', text: '', uncertainty: emptyUncertainty() }],
       },
     });
   });
@@ -121,7 +121,7 @@ describe('migrateV1', () => {
       ok: true,
       value: {
         ...emptyState(),
-        frames: [v1.a, v1.b],
+        frames: [{ ...v1.a, uncertainty: emptyUncertainty() }, { ...v1.b, uncertainty: emptyUncertainty() }],
         residualUnit: 'mm',
         tolerance: { text: '0.05', unit: 'mm' },
         decimals: 3,

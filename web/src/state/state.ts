@@ -18,12 +18,42 @@ export const MAX_DECIMALS = 8;
 export const FRAME_COUNT = 2;
 export const frameLetter = (i: number): string => String.fromCharCode(65 + i);
 
+export const UNCERTAINTY_KINDS = ['none', 'exact', 'isotropic', 'instrument'] as const;
+export type UncertaintyKind = (typeof UNCERTAINTY_KINDS)[number];
+export const ANGLE_UNITS = ['arcsec', 'µrad'] as const;
+export type AngleUnit = (typeof ANGLE_UNITS)[number];
+
+/** How accurate a frame's coordinates are, as 1σ figures typed by the user. σ columns in the
+ * point list, where there are any, take precedence over `none`. */
+export interface FrameUncertainty {
+  kind: UncertaintyKind;
+  /** Isotropic σ, in `unit`. */
+  sigma: string;
+  unit: ResidualUnit;
+  /** Instrument model: distance σ = a + b·L, a in µm, b in µm/m; angle σ in `angleUnit`. */
+  distanceA: string;
+  distanceB: string;
+  angleH: string;
+  angleV: string;
+  angleUnit: AngleUnit;
+  /** The instrument's position in the frame, "x, y, z" in the input unit; empty for the origin. */
+  position: string;
+}
+
 export interface FrameInput {
   /** User text: the frame's name. */
   name: string;
   /** User text: the pasted or opened point list. */
   text: string;
+  uncertainty: FrameUncertainty;
 }
+
+/** The adjustment's parameters, in the solver's order: translation about the centre, Cardan
+ * angles (degrees), scale factor. */
+export const PARAMETERS = ['tx', 'ty', 'tz', 'ex', 'ey', 'ez', 's'] as const;
+export type Parameter = (typeof PARAMETERS)[number];
+export const CENTRE_KINDS = ['origin', 'centroid', 'point'] as const;
+export type CentreKind = (typeof CENTRE_KINDS)[number];
 
 export interface ExternalResult {
   name: string;
@@ -49,11 +79,24 @@ export interface AppState {
   otherPoints: string;
   externals: ExternalResult[];
   bars: { text: string; nominal: string; uncertainty: string };
+  /** Parameters held at a value (as typed; empty is 0, or 1 for the scale), per PARAMETERS. */
+  locks: { held: boolean[]; values: string[] };
+  /** The point the translation is about: the origin, the centroid, or a common point by ID. */
+  centre: { kind: CentreKind; point: string };
+  /** Test levels in percent, and iterative data snooping. */
+  statistics: { alpha: string; alpha0: string; beta: string; snooping: boolean };
+  /** Pass/fail rules besides the tolerance on |d|: M in the tolerance's unit, and the largest
+   * scale-bar error over its stated uncertainty. Empty is no rule. */
+  verdict: { meanError: string; barRatio: string };
+}
+
+export function emptyUncertainty(): FrameUncertainty {
+  return { kind: 'none', sigma: '', unit: 'µm', distanceA: '', distanceB: '', angleH: '', angleV: '', angleUnit: 'arcsec', position: '' };
 }
 
 export function emptyState(): AppState {
   return {
-    frames: Array.from({ length: FRAME_COUNT }, () => ({ name: '', text: '' })),
+    frames: Array.from({ length: FRAME_COUNT }, () => ({ name: '', text: '', uncertainty: emptyUncertainty() })),
     inputUnit: 'mm',
     residualUnit: 'µm',
     decimals: 1,
@@ -66,6 +109,10 @@ export function emptyState(): AppState {
     otherPoints: '',
     externals: [],
     bars: { text: '', nominal: '', uncertainty: '' },
+    locks: { held: PARAMETERS.map(() => false), values: PARAMETERS.map(() => '') },
+    centre: { kind: 'origin', point: '' },
+    statistics: { alpha: '5', alpha0: '0.1', beta: '80', snooping: false },
+    verdict: { meanError: '', barRatio: '' },
   };
 }
 
@@ -113,7 +160,28 @@ function record<T extends object>(v: unknown, field: string, defaults: T, checks
   return out;
 }
 
-const frameInput: Check<FrameInput> = (v, field) => record(v, field, { name: '', text: '' }, { name: text, text });
+const uncertainty: Check<FrameUncertainty> = (v, field) =>
+  record(v, field, emptyUncertainty(), {
+    kind: oneOf(UNCERTAINTY_KINDS),
+    sigma: text,
+    unit: oneOf(RESIDUAL_UNITS),
+    distanceA: text,
+    distanceB: text,
+    angleH: text,
+    angleV: text,
+    angleUnit: oneOf(ANGLE_UNITS),
+    position: text,
+  });
+
+const frameInput: Check<FrameInput> = (v, field) => record(v, field, { name: '', text: '', uncertainty: emptyUncertainty() }, { name: text, text, uncertainty });
+
+/** A list of exactly one item per parameter. */
+const perParameter =
+  <T>(item: Check<T>): Check<T[]> =>
+  (v, field) => {
+    const out = list(v, field, item);
+    return out.length === PARAMETERS.length ? out : fail(field, `${PARAMETERS.length} values (${PARAMETERS.join(', ')})`);
+  };
 
 function frames(v: unknown, field: string): FrameInput[] {
   const out = list(v, field, frameInput);
@@ -135,6 +203,10 @@ const CHECKS: { [K in keyof AppState]: Check<AppState[K]> } = {
   otherPoints: text,
   externals: (v, f) => list(v, f, (x, g) => record(x, g, { name: '', text: '' }, { name: text, text })),
   bars: (v, f) => record(v, f, emptyState().bars, { text, nominal: text, uncertainty: text }),
+  locks: (v, f) => record(v, f, emptyState().locks, { held: perParameter(bool), values: perParameter(text) }),
+  centre: (v, f) => record(v, f, emptyState().centre, { kind: oneOf(CENTRE_KINDS), point: text }),
+  statistics: (v, f) => record(v, f, emptyState().statistics, { alpha: text, alpha0: text, beta: text, snooping: bool }),
+  verdict: (v, f) => record(v, f, emptyState().verdict, { meanError: text, barRatio: text }),
 };
 
 /** The state in `v`: every field present is checked, absent fields take their defaults, and an
