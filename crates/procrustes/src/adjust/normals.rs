@@ -1,20 +1,35 @@
-//! The linearised model of one point and the normal equations.
+//! The linearised model of one point and the normal equations of a Gauss–Helmert step.
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::result::{Adjustment, Jac};
+use super::covariance::inverse;
+use super::options::PARAMETER_COUNT;
+use super::problem::{Pose, Problem};
+use super::result::{Adjustment, Jac, Mat7, Vec7};
 use crate::rotation::CardanAngles;
+use crate::Error;
 
-/// Radians per degree: the angle columns of the Jacobians in the API's units.
+/// Radians per degree: the angle columns of the Jacobians are per degree, the API's unit.
 pub(crate) const RAD_PER_DEG: f64 = core::f64::consts::PI / 180.0;
 
-/// `∂e/∂x` (angles in radians) for a point whose lever from the centre is `d = b − c_B`:
-/// columns `I`, `E_k × (S·R·d)` and `R·d`, where `E` is the Cardan rate matrix (`dR = [E·dε]×·R`).
-pub(crate) fn point_jacobian(r: &Matrix3<f64>, rate: &Matrix3<f64>, s: f64, d: &Vector3<f64>) -> Jac {
+/// Smallest pivot², on the unit diagonal of the equilibrated normal matrix, of a determined
+/// parameter set: below it (a condition number over 10¹⁴) the free parameters are not fixed by
+/// the points.
+const SINGULAR_NORMALS: f64 = 1e-14;
+
+/// `∂e/∂x` for a point with lever `d = b − c_B` from the centre: columns `I`,
+/// `E_k × (S·R·d)·π/180` (per degree) and `R·d`.
+pub(crate) fn point_jacobian(
+    r: &Matrix3<f64>,
+    rate: &Matrix3<f64>,
+    s: f64,
+    d: &Vector3<f64>,
+) -> Jac {
     let rd = r * d;
-    let q = rd * s;
+    let q = rd * (s * RAD_PER_DEG);
     let mut j = Jac::zeros();
-    j.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
+    j.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&Matrix3::identity());
     for k in 0..3 {
         j.set_column(3 + k, &rate.column(k).cross(&q));
     }
@@ -22,7 +37,7 @@ pub(crate) fn point_jacobian(r: &Matrix3<f64>, rate: &Matrix3<f64>, s: f64, d: &
     j
 }
 
-/// `∂(S·R·(b − c_B) + c_A + t)/∂x` of a point `b` in the API's units (angles in degrees).
+/// `∂(S·R·(b − c_B) + c_A + t)/∂x` of a point `b`, in the API's units.
 pub(crate) fn jacobian(adj: &Adjustment, b: &Vector3<f64>) -> Jac {
     let p = &adj.parameters;
     let angles = CardanAngles {
@@ -31,10 +46,97 @@ pub(crate) fn jacobian(adj: &Adjustment, b: &Vector3<f64>) -> Jac {
         z: p[5],
     };
     let d = b - Vector3::from(adj.centre_b);
-    let mut j = point_jacobian(&adj.transform.rotation, &angles.rate_matrix(), p[6], &d);
-    for k in 3..6 {
-        let c = j.column(k) * RAD_PER_DEG;
-        j.set_column(k, &c);
+    point_jacobian(&adj.transform.rotation, &angles.rate_matrix(), p[6], &d)
+}
+
+/// The adjusted lever `d̂ = b̂ − c_B`, `b̂ = b − S·C_B·Rᵀ·λ`, `λ = Cᵢ⁻¹·eᵢ`: where the
+/// Gauss–Helmert model linearises, so that the step solves `∇Ω = 0` for the `Ω` that includes
+/// the dependence of the weights on S and R.
+pub(crate) fn adjusted_lever(
+    p: &Problem<'_>,
+    pose: &Pose,
+    i: usize,
+    lambda: &Vector3<f64>,
+) -> Vector3<f64> {
+    p.lever(i) - p.cov_b[i] * (pose.rotation.transpose() * lambda) * pose.scale
+}
+
+/// The normal equations `N·dx = −g` at `x`, with `g = ½∇Ω`.
+pub(crate) struct Normals {
+    pub n: Mat7,
+    pub g: Vec7,
+}
+
+/// Accumulates the normal equations over the points in the fit, one fixed-size 7×7 update per
+/// point.
+///
+/// # Errors
+/// [`Error::SingularCovariance`] for a point in the fit whose `Cᵢ` is singular.
+pub(crate) fn accumulate(p: &Problem<'_>, x: &Vec7) -> Result<Normals, Error> {
+    let pose = p.pose(x);
+    let mut n = Mat7::zeros();
+    let mut g = Vec7::zeros();
+    for i in p.fitted() {
+        let m = inverse(&p.combined(&pose, i)).ok_or(Error::SingularCovariance { point: i })?;
+        let e = p.residual(&pose, i);
+        let lambda = m * e;
+        let d = adjusted_lever(p, &pose, i, &lambda);
+        let j = point_jacobian(&pose.rotation, &pose.rate, pose.scale, &d);
+        let jt = j.transpose();
+        n += jt * (m * j);
+        g += jt * lambda;
     }
-    j
+    Ok(Normals { n, g })
+}
+
+/// Solves the normal equations with the held parameters removed: their rows and columns are
+/// replaced by the identity, so their step is 0 exactly. Returns the step and `Q_xx = N_ff⁻¹`
+/// (0 in held rows and columns).
+///
+/// # Errors
+/// [`Error::Numerical`] when the free parameters are not determined (a singular normal matrix).
+pub(crate) fn solve(
+    normals: &Normals,
+    free: &[bool; PARAMETER_COUNT],
+) -> Result<(Vec7, Mat7), Error> {
+    let singular = Error::Numerical {
+        what: "the normal matrix of the adjustment is singular: the points do not fix the free parameters",
+    };
+    let mut n = normals.n;
+    let mut g = normals.g;
+    for k in (0..PARAMETER_COUNT).filter(|&k| !free[k]) {
+        n.row_mut(k).fill(0.0);
+        n.column_mut(k).fill(0.0);
+        n[(k, k)] = 1.0;
+        g[k] = 0.0;
+    }
+    let mut d = Vec7::zeros();
+    for k in 0..PARAMETER_COUNT {
+        let v = n[(k, k)];
+        if !(v.is_finite() && v > 0.0) {
+            return Err(singular);
+        }
+        d[k] = 1.0 / v.sqrt();
+    }
+    let scaled = Mat7::from_fn(|i, j| n[(i, j)] * d[i] * d[j]);
+    let Some(chol) = scaled.cholesky() else {
+        return Err(singular);
+    };
+    let least = chol.l_dirty().diagonal().min();
+    if least * least < SINGULAR_NORMALS {
+        return Err(singular);
+    }
+    let inv = chol.inverse();
+    let mut q = Mat7::from_fn(|i, j| inv[(i, j)] * d[i] * d[j]);
+    for k in (0..PARAMETER_COUNT).filter(|&k| !free[k]) {
+        q.row_mut(k).fill(0.0);
+        q.column_mut(k).fill(0.0);
+    }
+    let step = -(q * g);
+    if !(step.iter().chain(q.iter()).all(|v| v.is_finite())) {
+        return Err(Error::Numerical {
+            what: "the adjustment step is not finite",
+        });
+    }
+    Ok((step, q))
 }

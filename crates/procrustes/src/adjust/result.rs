@@ -1,8 +1,11 @@
 //! The result of an adjustment and the propagation of its uncertainty to new points.
 
-use nalgebra::{Matrix3, SMatrix, Vector3};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
+use super::covariance::inverse;
+use super::normals::{adjusted_lever, jacobian, point_jacobian};
 use super::options::{Cov3, PARAMETER_COUNT};
+use super::problem::Problem;
 use crate::Similarity;
 
 /// The rigorous adjustment `B → A`, `a = S·R·(b − c_B) + c_A + t`.
@@ -49,7 +52,9 @@ impl Adjustment {
         core::array::from_fn(|i| {
             core::array::from_fn(|j| {
                 let d = sd[i] * sd[j];
-                if d > 0.0 {
+                if i == j && d > 0.0 {
+                    1.0
+                } else if d > 0.0 {
                     (q[i][j] / d).clamp(-1.0, 1.0)
                 } else {
                     0.0
@@ -65,6 +70,7 @@ impl Adjustment {
 }
 
 pub(crate) type Mat7 = SMatrix<f64, PARAMETER_COUNT, PARAMETER_COUNT>;
+pub(crate) type Vec7 = SVector<f64, PARAMETER_COUNT>;
 pub(crate) type Jac = SMatrix<f64, 3, PARAMETER_COUNT>;
 
 pub(crate) fn to_cov(m: &Matrix3<f64>) -> Cov3 {
@@ -88,8 +94,66 @@ pub fn transform_point(
     let p = t.apply(b);
     let sr = t.rotation * t.scale;
     let cb = sr * from_cov(cov_b) * sr.transpose();
-    let j = super::normals::jacobian(adj, &Vector3::from(b));
+    let j = jacobian(adj, &Vector3::from(b));
     let q = Mat7::from_fn(|i, k| adj.cofactor[i][k]);
     let c = j * q * j.transpose() * variance_factor + cb;
     (p, to_cov(&c))
+}
+
+/// The result at the converged parameters `x` with their cofactor `q`: one pass over every
+/// point for its residual, weight, residual cofactor and redundancy numbers.
+pub(crate) fn finish(p: &Problem<'_>, x: &Vec7, q: &Mat7, iterations: usize) -> Adjustment {
+    let pose = p.pose(x);
+    let (r, s) = (pose.rotation, pose.scale);
+    let t = Vector3::new(x[0], x[1], x[2]);
+    let translation = p.centre_a + t - (r * p.centre_b) * s;
+    let n = p.a.len();
+    let mut residuals = Vec::with_capacity(n);
+    let mut weights = Vec::with_capacity(n);
+    let mut residual_cofactors = Vec::with_capacity(n);
+    let mut redundancy_numbers = Vec::with_capacity(n);
+    let mut omega = 0.0;
+    for i in 0..n {
+        let c = p.combined(&pose, i);
+        let m = inverse(&c);
+        let e = p.residual(&pose, i);
+        let w = m.unwrap_or_else(Matrix3::zeros);
+        let (cofactor, numbers) = match (p.in_fit[i], m) {
+            (true, Some(m)) => {
+                let lambda = m * e;
+                omega += e.dot(&lambda);
+                let d = adjusted_lever(p, &pose, i, &lambda);
+                let j = point_jacobian(&r, &pose.rate, s, &d);
+                let qe = c - j * q * j.transpose();
+                let qp = qe * m;
+                (qe, [qp[(0, 0)], qp[(1, 1)], qp[(2, 2)]])
+            }
+            _ => {
+                let j = point_jacobian(&r, &pose.rate, s, &p.lever(i));
+                (c + j * q * j.transpose(), [0.0; 3])
+            }
+        };
+        residuals.push(e.into());
+        weights.push(to_cov(&w));
+        residual_cofactors.push(to_cov(&cofactor));
+        redundancy_numbers.push(numbers);
+    }
+    let free = p.free;
+    let free_count = free.iter().filter(|&&f| f).count();
+    Adjustment {
+        transform: Similarity::new(s, r, translation.into()),
+        parameters: core::array::from_fn(|k| x[k]),
+        free,
+        cofactor: core::array::from_fn(|i| core::array::from_fn(|j| q[(i, j)])),
+        centre_a: p.centre_a.into(),
+        centre_b: p.centre_b.into(),
+        iterations,
+        redundancy: 3 * p.used - free_count,
+        omega,
+        residuals,
+        weights,
+        residual_cofactors,
+        redundancy_numbers,
+        in_fit: p.in_fit.clone(),
+    }
 }

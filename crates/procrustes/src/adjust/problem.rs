@@ -1,0 +1,167 @@
+//! The data of one adjustment, checked and arranged for the iterations: covariances as
+//! matrices, the centres, and shift origins that keep the residuals accurate.
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::covariance::checked;
+use super::options::{AdjustOptions, Centre, PARAMETER_COUNT};
+use super::result::Vec7;
+use crate::error::check_finite;
+use crate::rotation::CardanAngles;
+use crate::{Error, Frame};
+
+/// The checked input of [`adjust`](super::adjust).
+pub(crate) struct Problem<'p> {
+    pub a: &'p [[f64; 3]],
+    pub b: &'p [[f64; 3]],
+    pub cov_a: Vec<Matrix3<f64>>,
+    pub cov_b: Vec<Matrix3<f64>>,
+    pub in_fit: Vec<bool>,
+    pub used: usize,
+    pub free: [bool; PARAMETER_COUNT],
+    pub centre_a: Vector3<f64>,
+    pub centre_b: Vector3<f64>,
+    /// Centroids of the points in the fit: residuals are formed as
+    /// `S·R·(b − o_B) + τ − (a − o_A)`, differences of the size of the spread, not of the
+    /// coordinates.
+    pub origin_a: Vector3<f64>,
+    pub origin_b: Vector3<f64>,
+}
+
+/// The transform at a parameter vector (tx, ty, tz, εX, εY, εZ in degrees, S).
+pub(crate) struct Pose {
+    pub rotation: Matrix3<f64>,
+    /// `E`, with `dR = [E·dε]×·R` for dε in radians.
+    pub rate: Matrix3<f64>,
+    pub scale: f64,
+    /// `τ = S·R·(o_B − c_B) + c_A − o_A + t`, the translation between the shifted frames.
+    pub shift: Vector3<f64>,
+}
+
+impl Problem<'_> {
+    /// The transform of the parameters `x`.
+    pub fn pose(&self, x: &Vec7) -> Pose {
+        let angles = CardanAngles {
+            x: x[3],
+            y: x[4],
+            z: x[5],
+        };
+        let rotation = angles.to_matrix();
+        let scale = x[6];
+        let t = Vector3::new(x[0], x[1], x[2]);
+        let shift = (rotation * (self.origin_b - self.centre_b)) * scale
+            + (self.centre_a - self.origin_a)
+            + t;
+        Pose {
+            rotation,
+            rate: angles.rate_matrix(),
+            scale,
+            shift,
+        }
+    }
+
+    /// `eᵢ = S·R·bᵢ + T − aᵢ`.
+    pub fn residual(&self, pose: &Pose, i: usize) -> Vector3<f64> {
+        let db = Vector3::from(self.b[i]) - self.origin_b;
+        let da = Vector3::from(self.a[i]) - self.origin_a;
+        (pose.rotation * db) * pose.scale + pose.shift - da
+    }
+
+    /// `bᵢ − c_B`, the lever of point `i`.
+    pub fn lever(&self, i: usize) -> Vector3<f64> {
+        Vector3::from(self.b[i]) - self.centre_b
+    }
+
+    /// `Cᵢ = C_Aᵢ + S²·R·C_Bᵢ·Rᵀ`.
+    pub fn combined(&self, pose: &Pose, i: usize) -> Matrix3<f64> {
+        let sr = pose.rotation * pose.scale;
+        self.cov_a[i] + sr * self.cov_b[i] * sr.transpose()
+    }
+
+    /// Indices of the points in the fit.
+    pub fn fitted(&self) -> impl Iterator<Item = usize> + '_ {
+        (0..self.a.len()).filter(|&i| self.in_fit[i])
+    }
+}
+
+/// Checks the input and arranges it.
+///
+/// # Errors
+/// Lengths that differ, fewer than 3 points, bad coordinates, covariances or held values, a
+/// centre point out of range, no point in the fit, and no redundancy.
+pub(crate) fn problem<'p>(
+    a: &'p [[f64; 3]],
+    b: &'p [[f64; 3]],
+    options: &AdjustOptions<'_>,
+) -> Result<Problem<'p>, Error> {
+    let n = a.len();
+    if n != b.len() {
+        return Err(Error::LengthMismatch { a: n, b: b.len() });
+    }
+    let in_fit = match options.in_fit {
+        Some(f) if f.len() != n => {
+            return Err(Error::InFitCountMismatch {
+                flags: f.len(),
+                points: n,
+            })
+        }
+        Some(f) => f.to_vec(),
+        None => vec![true; n],
+    };
+    check_finite(a, Frame::A)?;
+    check_finite(b, Frame::B)?;
+    options.locks.validate()?;
+    let mut cov_a = checked(options.cov_a, Frame::A, n)?;
+    let cov_b = checked(options.cov_b, Frame::B, n)?;
+    if options.cov_a.is_none() && options.cov_b.is_none() {
+        cov_a.fill(Matrix3::identity());
+    }
+    let used = in_fit.iter().filter(|&&f| f).count();
+    if n == 0 {
+        return Err(Error::TooFewPoints { found: 0 });
+    }
+    if used == 0 {
+        return Err(Error::AllWeightsZero);
+    }
+    let free = options.locks.free();
+    let free_count = free.iter().filter(|&&f| f).count();
+    if 3 * used <= free_count {
+        return Err(Error::NoRedundancy {
+            points: used,
+            free: free_count,
+        });
+    }
+    let mean = |pts: &[[f64; 3]]| {
+        let first = Vector3::from(pts[in_fit.iter().position(|&f| f).unwrap_or(0)]);
+        let sum: Vector3<f64> = pts
+            .iter()
+            .zip(&in_fit)
+            .filter(|(_, &f)| f)
+            .map(|(p, _)| Vector3::from(*p) - first)
+            .sum();
+        first + sum / used as f64
+    };
+    let (origin_a, origin_b) = (mean(a), mean(b));
+    let (centre_a, centre_b) = match options.centre {
+        Centre::Origin => (Vector3::zeros(), Vector3::zeros()),
+        Centre::Centroid => (origin_a, origin_b),
+        Centre::Point(i) if i < n => (Vector3::from(a[i]), Vector3::from(b[i])),
+        Centre::Point(point) => return Err(Error::CentreOutOfRange { point, points: n }),
+    };
+    if !(origin_a.iter().chain(&origin_b).all(|x| x.is_finite())) {
+        return Err(Error::Overflow);
+    }
+    Ok(Problem {
+        a,
+        b,
+        cov_a,
+        cov_b,
+        in_fit,
+        used,
+        free,
+        centre_a,
+        centre_b,
+        origin_a,
+        origin_b,
+    })
+}
