@@ -157,6 +157,59 @@ pub enum Error {
         /// `det R`.
         determinant: f64,
     },
+    /// A significance level or power of the tests is not a probability strictly between 0
+    /// and 1.
+    InvalidTestOption {
+        /// `alpha`, `alpha0` or `beta`.
+        option: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// The power β of the tests is not more than their level α0.
+    PowerBelowLevel {
+        /// β.
+        beta: f64,
+        /// α0.
+        alpha0: f64,
+    },
+    /// The tests were asked about a fit without redundancy.
+    ZeroRedundancy,
+    /// The tests were given an Ω that is negative or not finite.
+    InvalidOmega {
+        /// Ω.
+        omega: f64,
+    },
+    /// The per-point inputs of the tests differ in length.
+    TestInputMismatch {
+        /// Length of the list that differs.
+        found: usize,
+        /// Number of points (residuals).
+        points: usize,
+    },
+    /// A field of an instrument model is not allowed.
+    InvalidInstrument {
+        /// The instrument's frame.
+        frame: Frame,
+        /// `distance_a`, `distance_b`, `angle_h`, `angle_v` or `position`.
+        field: &'static str,
+        /// The value given (the first bad coordinate of the position).
+        value: f64,
+    },
+    /// A point lies at the instrument's position: its direction is undefined.
+    PointAtInstrument {
+        /// The instrument's frame.
+        frame: Frame,
+        /// Index of the point.
+        point: usize,
+    },
+    /// A point lies straight above or below the instrument, where the horizontal angle is
+    /// undefined.
+    PointAtZenith {
+        /// The instrument's frame.
+        frame: Frame,
+        /// Index of the point.
+        point: usize,
+    },
     /// A covariance list and the point lists differ in length.
     CovarianceCountMismatch {
         /// The frame whose covariances were given.
@@ -293,6 +346,14 @@ impl Error {
             Error::NonFiniteTransform => "non_finite_transform",
             Error::NotOrthonormal { .. } => "not_orthonormal",
             Error::ReflectionMatrix { .. } => "reflection_matrix",
+            Error::InvalidTestOption { .. } => "invalid_test_option",
+            Error::PowerBelowLevel { .. } => "power_below_level",
+            Error::ZeroRedundancy => "zero_redundancy",
+            Error::InvalidOmega { .. } => "invalid_omega",
+            Error::TestInputMismatch { .. } => "test_input_mismatch",
+            Error::InvalidInstrument { .. } => "invalid_instrument",
+            Error::PointAtInstrument { .. } => "point_at_instrument",
+            Error::PointAtZenith { .. } => "point_at_zenith",
             Error::CovarianceCountMismatch { .. } => "covariance_count_mismatch",
             Error::InFitCountMismatch { .. } => "in_fit_count_mismatch",
             Error::NonFiniteCovariance { .. } => "non_finite_covariance",
@@ -343,6 +404,28 @@ impl Error {
             Error::NonFiniteBarEnd { bar } => vec![("bar", Index(bar))],
             Error::NotOrthonormal { deviation } => vec![("deviation", Float(deviation))],
             Error::ReflectionMatrix { determinant } => vec![("determinant", Float(determinant))],
+            Error::InvalidTestOption { option, value } => {
+                vec![("option", Text(option)), ("value", Float(value))]
+            }
+            Error::PowerBelowLevel { beta, alpha0 } => {
+                vec![("beta", Float(beta)), ("alpha0", Float(alpha0))]
+            }
+            Error::InvalidOmega { omega } => vec![("omega", Float(omega))],
+            Error::TestInputMismatch { found, points } => {
+                vec![("found", Count(found)), ("points", Count(points))]
+            }
+            Error::InvalidInstrument {
+                frame,
+                field,
+                value,
+            } => vec![
+                ("frame", Text(frame.name())),
+                ("field", Text(field)),
+                ("value", Float(value)),
+            ],
+            Error::PointAtInstrument { frame, point } | Error::PointAtZenith { frame, point } => {
+                vec![("frame", Text(frame.name())), ("point", Index(point))]
+            }
             Error::CovarianceCountMismatch {
                 frame,
                 covariances,
@@ -386,7 +469,8 @@ impl Error {
             | Error::NoBars
             | Error::NoPoints
             | Error::Overflow
-            | Error::NonFiniteTransform => vec![],
+            | Error::NonFiniteTransform
+            | Error::ZeroRedundancy => vec![],
         }
     }
 }
@@ -490,6 +574,33 @@ mod tests {
             Error::NonFiniteTransform,
             Error::NotOrthonormal { deviation: 1.0 },
             Error::ReflectionMatrix { determinant: -1.0 },
+            Error::InvalidTestOption {
+                option: "beta",
+                value: 1.5,
+            },
+            Error::PowerBelowLevel {
+                beta: 0.01,
+                alpha0: 0.05,
+            },
+            Error::ZeroRedundancy,
+            Error::InvalidOmega { omega: -1.0 },
+            Error::TestInputMismatch {
+                found: 2,
+                points: 3,
+            },
+            Error::InvalidInstrument {
+                frame: Frame::B,
+                field: "angle_h",
+                value: 0.0,
+            },
+            Error::PointAtInstrument {
+                frame: Frame::A,
+                point: 4,
+            },
+            Error::PointAtZenith {
+                frame: Frame::B,
+                point: 0,
+            },
             Error::CovarianceCountMismatch {
                 frame: Frame::B,
                 covariances: 2,
@@ -551,6 +662,14 @@ mod tests {
                 | Error::NonFiniteTransform
                 | Error::NotOrthonormal { .. }
                 | Error::ReflectionMatrix { .. }
+                | Error::InvalidTestOption { .. }
+                | Error::PowerBelowLevel { .. }
+                | Error::ZeroRedundancy
+                | Error::InvalidOmega { .. }
+                | Error::TestInputMismatch { .. }
+                | Error::InvalidInstrument { .. }
+                | Error::PointAtInstrument { .. }
+                | Error::PointAtZenith { .. }
                 | Error::CovarianceCountMismatch { .. }
                 | Error::InFitCountMismatch { .. }
                 | Error::NonFiniteCovariance { .. }

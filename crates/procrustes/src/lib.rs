@@ -72,6 +72,7 @@ mod scale_bar;
 pub mod similarity;
 mod solve;
 mod statistics;
+pub mod testing;
 pub mod uncertainty;
 mod warning;
 
