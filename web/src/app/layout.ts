@@ -14,6 +14,7 @@ import { pane } from './views/pane';
 import { reportAppendix, reportHeader } from './views/report';
 import { residuals } from './views/residuals';
 import { results } from './views/results';
+import { statistics } from './views/statistics';
 import { vectors } from './views/vectors';
 
 /** The per-axis chart of the fit, under the residual table. */
@@ -52,6 +53,7 @@ export function pageSections(): Section[] {
         group((c) => [c.lang], () => h('div', { class: 'panes' }), Array.from({ length: FRAME_COUNT }, (_, i) => pane(i))),
         options,
         results,
+        statistics,
         residuals,
         chart,
         vectors,

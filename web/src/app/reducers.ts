@@ -2,7 +2,7 @@
 import type { AppState, SortColumn } from '../state/state';
 
 /** Columns of errors, where a first click should show the worst first. */
-const ERROR_COLUMNS: readonly SortColumn[] = ['dx', 'dy', 'dz', 'd', 'loo'];
+const ERROR_COLUMNS: readonly SortColumn[] = ['dx', 'dy', 'dz', 'd', 'loo', 'w', 'test', 'mdb'];
 
 /** Sorting by `column`: a new error column starts worst first, a repeated click reverses. */
 export function sortBy(state: AppState, column: SortColumn): Partial<AppState> {

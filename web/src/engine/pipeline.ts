@@ -7,11 +7,13 @@ import { coordinates, pairPoints, type Pairing } from '../lib/pairing';
 import { parseNumber, parsePoints, type ParsedList } from '../lib/parse';
 import { checkBars, type BarCheck } from '../lib/scale-bars';
 import { applyTransform, fit } from '../lib/solver';
-import type { FitReport, Model } from '../lib/types';
+import type { FitReport, Model, Statistics } from '../lib/types';
 import { lengthFactor, type ResidualUnit } from '../lib/units';
 import { attempt, failure, type Failure, type Outcome } from '../state/outcome';
 import type { AppState } from '../state/state';
 import { memoLast, memoText } from './memo';
+import { rigorous, type Rigorous } from './rigorous';
+import { verdictOf, type Verdict } from './verdict';
 
 /** One common point in the residual table, residuals in the residual unit. */
 export interface ResidualRow {
@@ -25,10 +27,19 @@ export interface ResidualRow {
   /** NaN where undefined or skipped. */
   loo: number;
   overTolerance: boolean;
+  /** The largest |w| of the point's three coordinates; NaN out of the fit or untested. */
+  w: number;
+  /** The 3-D outlier statistic over its critical value (> 1 is rejected); NaN where untested. */
+  test: number;
+  rejected: boolean;
+  /** The 3-D minimal detectable bias, in the residual unit. */
+  mdb: number;
 }
 
 export interface Solved {
   report: FitReport;
+  /** The rigorous adjustment: its tests always, its transform where it is the one shown. */
+  rigorous: Rigorous | null;
   rows: ResidualRow[];
   /** Input unit → residual unit. */
   residualFactor: number;
@@ -64,6 +75,10 @@ export interface Result {
   fields: FieldChecks;
   /** The tolerance in the residual unit; 0 when off or invalid. */
   tolerance: number;
+  /** Why the rigorous adjustment failed, where the closed form is shown in its place. */
+  rigorousError: Failure | null;
+  /** Pass or fail against the user's rules and the tests; null when no rule applies. */
+  verdict: Verdict | null;
 }
 
 type Field = { ok: true; value: number | null } | { ok: false; error: Failure };
@@ -90,14 +105,19 @@ export function modelOf(state: Pick<AppState, 'model' | 'fixedScale' | 'fixedSca
   return { ok: true, value: { kind: 'fixed_scale', scale: ppm ? 1 + f.value * 1e-6 : f.value } };
 }
 
-function rowsOf(report: FitReport, pairing: Pairing, unit: { input: AppState['inputUnit']; residual: ResidualUnit }, tolerance: number): Solved {
+function rowsOf(report: FitReport, rig: Rigorous | null, pairing: Pairing, unit: { input: AppState['inputUnit']; residual: ResidualUnit }, tolerance: number): Solved {
   const f = lengthFactor(unit.input, unit.residual);
   const e = report.residuals;
+  const tests = rig?.report.tests;
   let worst = -1;
   const rows = pairing.pairs.map((p, i): ResidualRow => {
     const d = report.distances[i] * f;
     if (report.inFit[i] && (worst < 0 || d > report.distances[worst] * f)) worst = i;
     return {
+      w: tests ? Math.max(...[0, 1, 2].map((k) => Math.abs(tests.w[3 * i + k]))) : NaN,
+      test: tests ? tests.t3[i] / tests.t3Critical : NaN,
+      rejected: tests?.rejected[i] ?? false,
+      mdb: tests ? tests.mdb3[i] * f : NaN,
       order: i,
       id: p.id,
       inFit: report.inFit[i],
@@ -109,7 +129,61 @@ function rowsOf(report: FitReport, pairing: Pairing, unit: { input: AppState['in
       overTolerance: tolerance > 0 && d > tolerance,
     };
   });
-  return { report, rows, residualFactor: f, worst };
+  return { report, rigorous: rig, rows, residualFactor: f, worst };
+}
+
+/** Residual statistics over the points of `mask` (the closed form's Statistics, from any residuals). */
+function statisticsOf(e: Float64Array, mask: boolean[]): Statistics {
+  let n = 0;
+  let sq = 0;
+  let maxDistance = 0;
+  let worstPoint = -1;
+  const ss = [0, 0, 0];
+  const maxAbs: [number, number, number] = [0, 0, 0];
+  mask.forEach((used, i) => {
+    if (!used) return;
+    n++;
+    const d2 = e[3 * i] ** 2 + e[3 * i + 1] ** 2 + e[3 * i + 2] ** 2;
+    sq += d2;
+    for (let k = 0; k < 3; k++) {
+      ss[k] += e[3 * i + k] ** 2;
+      maxAbs[k] = Math.max(maxAbs[k], Math.abs(e[3 * i + k]));
+    }
+    if (worstPoint < 0 || Math.sqrt(d2) > maxDistance) [maxDistance, worstPoint] = [Math.sqrt(d2), i];
+  });
+  const rms = ss.map((v) => Math.sqrt(v / n)) as [number, number, number];
+  return { count: n, meanError: Math.sqrt(sq / (3 * n)), rms, maxAbs, maxDistance, worstPoint };
+}
+
+/** The adjustment in the closed form's report shape, so every view shows whichever is primary.
+ * Leave-one-out residuals belong to the closed form and are not carried over. */
+function adjustedReport(r: Rigorous, closed: FitReport, a: Float64Array): FitReport {
+  const adj = r.report;
+  const arcsec = (k: number) => adj.sigma[k] * 3600;
+  return {
+    ...closed,
+    transform: adj.transform,
+    inverse: adj.inverse,
+    transformed: Float64Array.from(a, (v, k) => v + adj.residuals[k]),
+    residuals: adj.residuals,
+    distances: adj.distances,
+    inFit: adj.inFit,
+    leaveOneOut: null,
+    used: statisticsOf(adj.residuals, adj.inFit),
+    all: statisticsOf(adj.residuals, adj.inFit.map(() => true)),
+    redundancy: adj.redundancy,
+    parameterCount: adj.free.filter(Boolean).length,
+    sigma0: adj.sigma0,
+    sigma: {
+      translation: [adj.sigma[0], adj.sigma[1], adj.sigma[2]],
+      cardanArcsec: [arcsec(3), arcsec(4), arcsec(5)],
+      rotationArcsec: [arcsec(3), arcsec(4), arcsec(5)],
+      scalePpm: adj.sigma[6] * 1e6,
+      rotationMatrix: closed.sigma.rotationMatrix.map(() => NaN),
+      quaternion: [NaN, NaN, NaN, NaN],
+    },
+    covariance: adj.covariance,
+  };
 }
 
 /** Points measured in B (B-only points of the common lists, then the "other points" pane),
@@ -132,11 +206,28 @@ export function createEngine(): (state: AppState) => Result {
   });
   // The outcome itself is cached, not only the rows: views redraw when `result.fit` changes.
   const solved = memoLast(
-    (r: FitReport, p: Pairing, input: AppState['inputUnit'], residual: ResidualUnit, tolerance: number): Outcome<Solved> => ({
+    (r: FitReport, rig: Rigorous | null, p: Pairing, input: AppState['inputUnit'], residual: ResidualUnit, tolerance: number): Outcome<Solved> => ({
       ok: true,
-      value: rowsOf(r, p, { input, residual }, tolerance),
+      value: rowsOf(r, rig, p, { input, residual }, tolerance),
     }),
   );
+  const verdicts = memoLast((s: Solved | null, tolerance: number, meanError: string, barRatio: string, bars: BarCheck | null) =>
+    s ? verdictOf(s, tolerance, meanError, barRatio, bars) : null,
+  );
+  // Keyed on the texts of everything the adjustment reads (`key`), so it reruns only when they
+  // change; the state it reads them from is the current one.
+  let current: AppState;
+  const adjusted = memoLast((a: ParsedList, b: ParsedList, p: Pairing, model: Model, closed: FitReport, key: string) => {
+    void key;
+    const r = rigorous({ a, b, pairing: p, model, inFit: closed.inFit, state: current });
+    if (!r.ok || !r.value.primary) return { rig: r, report: closed };
+    return { rig: r, report: adjustedReport(r.value, closed, coordinates(a, p.pairs.map((q) => q.a))) };
+  });
+  const adjustKey = (s: AppState) => JSON.stringify([s.frames.map((f) => f.uncertainty), s.locks, s.centre, s.statistics, s.inputUnit]);
+  // Whether the user asked for the rigorous result (σ, locks or snooping), so that its failure is
+  // shown as the result rather than the closed form in its place.
+  const wanted = (s: AppState, a: ParsedList, b: ParsedList) =>
+    s.frames.some((f) => f.uncertainty.kind !== 'none') || a.hasSigma || b.hasSigma || s.locks.held.some(Boolean) || s.statistics.snooping;
   const compared = memoLast((a: ParsedList, b: ParsedList, p: Pairing, r: FitReport, fixedScale: number | undefined, externals: ExternalInput[]) =>
     compareMethods(a, b, p, { weights: Array.from(r.inFit, (x) => (x ? 1 : 0)), fixedScale, externals, fitted: r }),
   );
@@ -182,7 +273,7 @@ export function createEngine(): (state: AppState) => Result {
       barNominal: nominal.ok ? null : nominal.error,
       barUncertainty: uncertainty.ok ? null : uncertainty.error,
     };
-    const out: Result = { frames, pairing: null, fit: null, externals, comparison: null, bars: null, others: null, fields, tolerance };
+    const out: Result = { frames, pairing: null, fit: null, externals, comparison: null, bars: null, others: null, fields, tolerance, rigorousError: null, verdict: null };
     const [a, b] = frames;
     if (!a?.ok || !b?.ok) return out;
     out.pairing = pairing(a.value, b.value);
@@ -198,13 +289,21 @@ export function createEngine(): (state: AppState) => Result {
       out.fit = f;
       return out;
     }
-    const report = f.value;
-    out.fit = solved(report, p, state.inputUnit, state.residualUnit, tolerance);
+    current = state;
+    const adj = adjusted(a.value, b.value, p, model.value, f.value, adjustKey(state));
+    if (!adj.rig.ok && wanted(state, a.value, b.value)) {
+      out.fit = adj.rig;
+      return out;
+    }
+    out.rigorousError = adj.rig.ok ? null : adj.rig.error;
+    const report = adj.report;
+    out.fit = solved(report, adj.rig.ok ? adj.rig.value : null, p, state.inputUnit, state.residualUnit, tolerance);
     const ext = externalInputs(JSON.stringify(state.externals.map((e) => e.name)), ...externals);
     const fixedScale = model.value.kind === 'fixed_scale' ? model.value.scale : undefined;
     out.comparison = compared(a.value, b.value, p, report, fixedScale, ext);
     if (state.bars.text.trim() !== '') out.bars = bars(out.comparison, barsCached(state.bars.text), nominal, uncertainty, ext);
     out.others = others(report, b.value, p, parseCached(state.otherPoints));
+    out.verdict = verdicts(out.fit.ok ? out.fit.value : null, tolerance, state.verdict.meanError, state.verdict.barRatio, out.bars?.ok ? out.bars.value : null);
     return out;
   };
 }

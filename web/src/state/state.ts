@@ -8,7 +8,7 @@ import type { Failure } from './outcome';
 export { MODEL_KINDS, type ModelKind } from '../lib/types';
 export const SCALE_UNITS = ['ppm', 'factor'] as const;
 export type ScaleUnit = (typeof SCALE_UNITS)[number];
-export const SORT_COLUMNS = ['order', 'id', 'dx', 'dy', 'dz', 'd', 'loo'] as const;
+export const SORT_COLUMNS = ['order', 'id', 'dx', 'dy', 'dz', 'd', 'loo', 'w', 'test', 'mdb'] as const;
 export type SortColumn = (typeof SORT_COLUMNS)[number];
 /** Decimal places offered for residuals. */
 export const MAX_DECIMALS = 8;

@@ -44,7 +44,7 @@ function render(c: Ctx): HTMLElement {
   // Without a fit the rows still list every point, so that points can be ticked back in.
   const rows: ResidualRow[] = fit?.ok
     ? fit.value.rows
-    : pairing.pairs.map((p, i) => ({ order: i, id: p.id, inFit: !excluded.has(p.id), dx: NaN, dy: NaN, dz: NaN, d: NaN, loo: NaN, overTolerance: false }));
+    : pairing.pairs.map((p, i) => ({ order: i, id: p.id, inFit: !excluded.has(p.id), dx: NaN, dy: NaN, dz: NaN, d: NaN, loo: NaN, overTolerance: false, w: NaN, test: NaN, rejected: false, mdb: NaN }));
   const dec = state.decimals;
   const { column, descending } = state.sort;
   const head = h('tr', {},
@@ -60,12 +60,15 @@ function render(c: Ctx): HTMLElement {
     h('th', { attrs: { scope: 'col' } }, t('residuals.inFit')),
   );
   const body = sortRows(rows, column, descending).slice(0, MAX_ROWS).map((r) =>
-    h('tr', { class: [r.inFit ? '' : 'excluded', r.overTolerance ? 'over' : ''].filter(Boolean).join(' '), attrs: { 'data-testid': 'residual-row', 'data-id': r.id } },
+    h('tr', { class: [r.inFit ? '' : 'excluded', r.overTolerance || r.rejected ? 'over' : ''].filter(Boolean).join(' '), attrs: { 'data-testid': 'residual-row', 'data-id': r.id } },
       h('td', {}, data(String(r.order + 1))),
       h('th', { attrs: { scope: 'row' } }, data(r.id, 'id')),
       [r.dx, r.dy, r.dz].map((v) => h('td', {}, data(signed(v, dec)))),
       h('td', {}, data(fixed(r.d, dec)), r.overTolerance ? h('span', { class: 'flag' }, t('residuals.overTolerance')) : null),
       h('td', {}, data(fixed(r.loo, dec))),
+      h('td', {}, data(fixed(r.w, dec + 1))),
+      h('td', { class: r.rejected ? 'rejected' : '' }, data(fixed(r.test, 2)), r.rejected ? h('span', { class: 'flag' }, t('residuals.rejected')) : null),
+      h('td', {}, data(fixed(r.mdb, dec))),
       h('td', {},
         h('input', {
           attrs: { type: 'checkbox', 'aria-label': t('residuals.inFitLabel', { id: r.id }), 'data-testid': 'in-fit', 'data-focus': `in-fit:${r.id}` },
