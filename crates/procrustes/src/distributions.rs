@@ -502,7 +502,8 @@ mod tests {
     fn chi2_and_f_quantiles_match_published_tables() {
         // NIST/SEMATECH e-Handbook 1.3.6.7.4 (upper critical values of χ²), and of F (1.3.6.7.3).
         // Tolerances: half a unit of the table's last digit.
-        let table = |x: f64, want: f64, half_unit: f64| assert!((x - want).abs() <= half_unit, "{x}");
+        let table =
+            |x: f64, want: f64, half_unit: f64| assert!((x - want).abs() <= half_unit, "{x}");
         table(chi2_upper_quantile(0.05, 1.0), 3.841_459, 5e-7);
         table(chi2_upper_quantile(0.001, 3.0), 16.266_24, 5e-6);
         table(chi2_upper_quantile(0.05, 10.0), 18.307, 5e-4);
@@ -526,7 +527,11 @@ mod tests {
         // F(2, d2): P(X > x) = (1 + 2x/d2)^{−d2/2}; F(d1, d2) = 1/F(d2, d1).
         for &d2 in &[1.0, 4.0, 17.0, 300.0] {
             for &x in &[0.01, 0.7, 3.0, 30.0] {
-                close(f_sf(x, 2.0, d2), (1.0 + 2.0 * x / d2).powf(-d2 / 2.0), 1e-12);
+                close(
+                    f_sf(x, 2.0, d2),
+                    (1.0 + 2.0 * x / d2).powf(-d2 / 2.0),
+                    1e-12,
+                );
                 close(f_cdf(x, 3.0, d2), f_sf(1.0 / x, d2, 3.0), 1e-12);
             }
         }
@@ -554,7 +559,11 @@ mod tests {
     #[test]
     fn non_central_chi2_with_one_degree_of_freedom_is_a_shifted_normal() {
         for &(c, lambda) in &[(3.841_459, 4.0), (10.83, 17.07), (2.0, 0.5), (25.0, 100.0)] {
-            close(ncx2_sf(c, 1.0, lambda), power_1d(c.sqrt(), lambda.sqrt()), 1e-10);
+            close(
+                ncx2_sf(c, 1.0, lambda),
+                power_1d(c.sqrt(), lambda.sqrt()),
+                1e-10,
+            );
             let cdf = 1.0 - power_1d(c.sqrt(), lambda.sqrt());
             assert!((ncx2_cdf(c, 1.0, lambda) - cdf).abs() < 1e-12);
         }
@@ -586,10 +595,18 @@ mod tests {
         // |w| > z_{1−α0/2} = 3.290527; with w ~ N(δ, 1) the power is Φ(δ − 3.290527) +
         // Φ(−δ − 3.290527) = 0.80, so δ ≈ 3.290527 + z_{0.80} = 3.290527 + 0.841621 = 4.132148
         // (the second term is 6e-14) and λ0 = δ² = 17.0746.
-        close(non_centrality(0.001, 0.80, 1.0), 4.132_148_f64.powi(2), 1e-6);
+        close(
+            non_centrality(0.001, 0.80, 1.0),
+            4.132_148_f64.powi(2),
+            1e-6,
+        );
         // Non-integer dof, and the F analogue tends to the χ² one.
         let l3 = non_centrality(0.001, 0.80, 3.0);
-        close(ncx2_sf(chi2_upper_quantile(0.001, 3.0), 3.0, l3), 0.80, 1e-10);
+        close(
+            ncx2_sf(chi2_upper_quantile(0.001, 3.0), 3.0, l3),
+            0.80,
+            1e-10,
+        );
         close(non_centrality_f(0.001, 0.80, 3.0, 1e7), l3, 1e-4);
         assert!(non_centrality_f(0.001, 0.80, 3.0, 10.0) > l3);
         assert!(non_centrality(0.001, 0.8, 1.5) > 17.07);
@@ -616,7 +633,10 @@ mod tests {
         let c = chi2_upper_quantile(0.05, 3.0);
         let hits = (0..n).filter(|_| chi3.sample(&mut rng) > c).count();
         let rate = hits as f64 / n as f64;
-        assert!((rate - 0.05).abs() < 4.5 * (0.05 * 0.95 / n as f64).sqrt(), "{rate}");
+        assert!(
+            (rate - 0.05).abs() < 4.5 * (0.05 * 0.95 / n as f64).sqrt(),
+            "{rate}"
+        );
         // Non-central χ²(3, λ0): a bias of length √λ0 along one axis of three unit normals.
         let l0 = non_centrality(0.001, 0.80, 3.0);
         let c = chi2_upper_quantile(0.001, 3.0);
@@ -627,7 +647,10 @@ mod tests {
             })
             .count();
         let rate = hits as f64 / n as f64;
-        assert!((rate - 0.80).abs() < 4.5 * (0.8 * 0.2 / n as f64).sqrt(), "{rate}");
+        assert!(
+            (rate - 0.80).abs() < 4.5 * (0.8 * 0.2 / n as f64).sqrt(),
+            "{rate}"
+        );
         // F(3, 8) against its definition (χ²(3)/3)/(χ²(8)/8).
         let chi8 = ChiSquared::new(8.0).unwrap_or_else(|_| unreachable!());
         let c = f_upper_quantile(0.05, 3.0, 8.0);
@@ -635,6 +658,9 @@ mod tests {
             .filter(|_| (chi3.sample(&mut rng) / 3.0) / (chi8.sample(&mut rng) / 8.0) > c)
             .count();
         let rate = hits as f64 / n as f64;
-        assert!((rate - 0.05).abs() < 4.5 * (0.05 * 0.95 / n as f64).sqrt(), "{rate}");
+        assert!(
+            (rate - 0.05).abs() < 4.5 * (0.05 * 0.95 / n as f64).sqrt(),
+            "{rate}"
+        );
     }
 }

@@ -64,6 +64,7 @@ pub mod distributions;
 mod error;
 mod fit;
 mod geometry;
+pub mod instrument;
 pub mod message;
 mod model;
 mod moments;

@@ -284,7 +284,8 @@ pub fn point_tests(
     (0..n)
         .map(|i| {
             if in_fit[i] {
-                ctx.point(&residuals[i], &weights[i], &cofactors[i]).map(Some)
+                ctx.point(&residuals[i], &weights[i], &cofactors[i])
+                    .map(Some)
             } else {
                 Ok(None)
             }
@@ -366,7 +367,9 @@ impl Context {
             }
         };
         let mdb3 = if m == 3 {
-            let mu = SymmetricEigen::new((pqp + pqp.transpose()) * 0.5).eigenvalues.min();
+            let mu = SymmetricEigen::new((pqp + pqp.transpose()) * 0.5)
+                .eigenvalues
+                .min();
             self.sigma0 * (self.th[2].lambda0 / mu).sqrt()
         } else {
             f64::INFINITY
@@ -442,7 +445,11 @@ pub(crate) mod tests {
         let rhs: Vector3<f64> = p.iter().zip(a).map(|(p, a)| p * Vector3::from(*a)).sum();
         let x = qx * rhs;
         let e: Vec<Vector3<f64>> = a.iter().map(|a| x - Vector3::from(*a)).collect();
-        let omega = e.iter().zip(&p).map(|(e, p)| (e.transpose() * p * e)[0]).sum();
+        let omega = e
+            .iter()
+            .zip(&p)
+            .map(|(e, p)| (e.transpose() * p * e)[0])
+            .sum();
         MeanFit {
             e: e.iter().map(|e| [e[0], e[1], e[2]]).collect(),
             p: p.iter().map(cov).collect(),
@@ -489,7 +496,15 @@ pub(crate) mod tests {
         assert!((g.critical - 18.307).abs() < 5e-4);
         assert!((g.sigma0 - 2f64.sqrt()).abs() < 1e-15);
         assert!((g.p_value - chi2_sf(20.0, 10.0)).abs() < 1e-15);
-        let u = global_test(20.0, 10, &TestOptions { sigma0_known: false, ..o }).unwrap();
+        let u = global_test(
+            20.0,
+            10,
+            &TestOptions {
+                sigma0_known: false,
+                ..o
+            },
+        )
+        .unwrap();
         assert!(u.passed && !u.tested && u.critical.is_nan());
         assert_eq!(global_test(1.0, 0, &o), Err(Error::ZeroRedundancy));
         assert!(matches!(
@@ -513,7 +528,12 @@ pub(crate) mod tests {
 
     #[test]
     fn w_is_the_standardized_residual_for_diagonal_weights() {
-        let a = [[0.1, -0.2, 0.05], [0.0, 0.3, -0.1], [-0.2, 0.0, 0.2], [0.15, 0.1, 0.0]];
+        let a = [
+            [0.1, -0.2, 0.05],
+            [0.0, 0.3, -0.1],
+            [-0.2, 0.0, 0.2],
+            [0.15, 0.1, 0.0],
+        ];
         let c: Vec<Matrix3<f64>> = (0..4)
             .map(|i| Matrix3::from_diagonal(&Vector3::new(1.0, 2.0, 0.5 + i as f64)))
             .collect();
@@ -525,7 +545,11 @@ pub(crate) mod tests {
                 assert!((ti.w[k] - s).abs() < 1e-12 * s.abs().max(1.0));
                 assert!((ti.standardized[k] - s).abs() < 1e-12 * s.abs().max(1.0));
             }
-            assert!((ti.w_critical - 3.290_527).abs() < 1e-6, "{}", ti.w_critical);
+            assert!(
+                (ti.w_critical - 3.290_527).abs() < 1e-6,
+                "{}",
+                ti.w_critical
+            );
         }
         let total: f64 = t.iter().flat_map(|t| t.redundancy).sum();
         assert!((total - f.r as f64).abs() < 1e-12);
@@ -673,7 +697,10 @@ pub(crate) mod tests {
         let within = |hits: usize, p: f64, what: &str| {
             let rate = hits as f64 / n;
             let sd = (p * (1.0 - p) / n).sqrt();
-            assert!((rate - p).abs() < 4.0 * sd, "{what}: {rate} against {p} ± {sd}");
+            assert!(
+                (rate - p).abs() < 4.0 * sd,
+                "{what}: {rate} against {p} ± {sd}"
+            );
         };
         within(w_hits, 0.05, "w false alarms");
         within(t_hits, 0.05, "3-D false alarms");
