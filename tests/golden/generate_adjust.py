@@ -18,6 +18,7 @@ T = (P e)^T (P Q_e P)^-1 (P e), the global Omega = J_min with r = 3 n_fit - free
 
 Run from the repository root:  python3 tests/golden/generate_adjust.py
 """
+import copy
 import math
 import os
 import random
@@ -187,19 +188,29 @@ def quaternion_check(prob, start, ex):
     return float(d)
 
 
-def analyse(prob, x):
+def analyse(prob, x, at_adjusted=True):
+    """The figures at the minimum x. The design matrix A = de/dx is taken at the adjusted B
+    coordinates b_i + v_Bi, v_Bi = -S C_Bi R^T P_i e_i (the linearisation point of a converged
+    Gauss-Helmert adjustment; observed for a point out of the fit), or at the observed ones if
+    not `at_adjusted`; the two differ by
+    |v_B| / lever, about 1e-6 relative in Q_xx."""
     p = prob.full(x)
     e, c = prob.e(p), prob.covs(p)
     pw = [minv(ci) for ci in c]
     free = [j for j in range(7) if prob.free[j]]
     m, n = len(free), len(e)
-    jac = []  # jac[i] is the 3 x m block of point i
+    lin = copy.copy(prob)
+    if at_adjusted:
+        s, r, _ = prob.parts(p)
+        rt = mt(r)
+        lin.b = [[prob.b[i][k] - s * mv(prob.cb[i], mv(rt, mv(pw[i], e[i])))[k] for k in range(3)]
+                 if prob.fit[i] else prob.b[i] for i in range(n)]  # a point out of the fit is not adjusted
     cols = []
     for j in free:
         pp, pm = list(p), list(p)
         pp[j] += H_JACOBIAN
         pm[j] -= H_JACOBIAN
-        ep, em = prob.e(pp), prob.e(pm)
+        ep, em = lin.e(pp), lin.e(pm)
         cols.append([[(ep[i][k] - em[i][k]) / (2 * H_JACOBIAN) for k in range(3)] for i in range(n)])
     jac = [[[cols[q][i][k] for q in range(m)] for k in range(3)] for i in range(n)]
     nm = mpmath.matrix(m, m)
@@ -359,6 +370,7 @@ def build(name, description, rng, *, truth, n=12, cov_a='tracker', cov_b='tracke
     log = []
     x, iterations, grad = newton(prob, x0, log)
     ex = analyse(prob, x)
+    ex['cofactor_at_observed_b'] = analyse(prob, x, at_adjusted=False)['cofactor']
     rotation_free = all(prob.free[3:6])
     case['solver'] = {
         'quaternion_check': (quaternion_check(prob, start, ex) if rotation_free else
@@ -377,13 +389,15 @@ def main():
     here = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'adjust')
     os.makedirs(here, exist_ok=True)
     # The reference is exact to ~1e-25 (Newton's last steps are ~1e-46, the quaternion re-fit
-    # agrees to 1e-29), so the tolerances are those of a double-precision solver with margin:
-    # coordinates of ~5e3 mm carry ~1e-12 mm of rounding. They are tight enough to tell the
-    # minimum of J from the fixed point of a Gauss-Helmert iteration that linearises at the
-    # observed instead of the adjusted B coordinates (up to 3e-7 mm, 3e-9 deg, 2e-10 in S here).
-    tol = {'translation': 1e-9, 'angle_deg': 1e-11, 'scale': 1e-13, 'residual': 1e-10,
-           'omega_relative': 1e-9, 'cofactor_relative': 1e-7, 'redundancy_number': 1e-9,
-           'w': 1e-7, 'test_3d_relative': 1e-7}
+    # agrees to 1e-29), so the tolerances are those of a double-precision solver, with margin
+    # for another libm or wasm: coordinates of ~5e3 mm carry ~1e-12 mm of rounding. They are
+    # tight enough to tell the minimum of J from the fixed point of a Gauss-Helmert iteration
+    # that linearises at the observed instead of the adjusted B coordinates (up to 3e-7 mm,
+    # 3e-9 deg, 2e-10 in S here), and the cofactor at the adjusted B coordinates from the one at
+    # the observed (1e-6 relative).
+    tol = {'translation': 1e-10, 'angle_deg': 1e-12, 'scale': 1e-14, 'residual': 5e-11,
+           'omega_relative': 1e-10, 'cofactor_relative': 1e-12, 'redundancy_number': 1e-12,
+           'w': 1e-8, 'test_3d_relative': 1e-8}
     cases = []
 
     c, _ = build('anisotropic-both',
