@@ -417,7 +417,7 @@ fn isotropic_a_with_b_exact_is_the_closed_form_fit() {
     // Ω is the plain sum of squares over σ², and σ̂0 scales the fit's σ0 by 1/σ.
     let sigma = c.cov_a[0][0][0].sqrt();
     let sum_squares = f.sigma0.powi(2) * f.redundancy as f64;
-    assert!((adj.omega * sigma * sigma - sum_squares).abs() < 1e-9 * sum_squares);
+    assert!((adj.omega * sigma * sigma - sum_squares).abs() < 1e-10 * sum_squares);
 }
 
 /// 2-D Procrustes in XY (rotation about z and a shift), then the height shift on its own: with
@@ -467,7 +467,7 @@ fn levelled_with_fixed_scale_is_a_2d_fit_and_a_height_shift() {
     for k in 0..3 {
         let d = (adj.parameters[k] - t[k]).abs();
         assert!(
-            d < 1e-9,
+            d < 1e-10,
             "t[{k}] {} against {} (|Δ| {d:.2e} mm)",
             adj.parameters[k],
             t[k]
