@@ -285,6 +285,11 @@ pub enum Error {
         /// [`crate::adjust`](crate::adjust())).
         change: f64,
     },
+    /// The variance factor of a propagation is not a finite number ≥ 0.
+    InvalidVarianceFactor {
+        /// The factor given.
+        factor: f64,
+    },
 }
 
 impl Frame {
@@ -364,6 +369,7 @@ impl Error {
             Error::CentreOutOfRange { .. } => "centre_out_of_range",
             Error::NoRedundancy { .. } => "no_redundancy",
             Error::NotConverged { .. } => "not_converged",
+            Error::InvalidVarianceFactor { .. } => "invalid_variance_factor",
         }
     }
 
@@ -464,6 +470,7 @@ impl Error {
             Error::NotConverged { iterations, change } => {
                 vec![("iterations", Count(iterations)), ("change", Float(change))]
             }
+            Error::InvalidVarianceFactor { factor } => vec![("value", Float(factor))],
             Error::AllWeightsZero
             | Error::IndeterminateRotation
             | Error::NoBars
@@ -637,6 +644,7 @@ mod tests {
                 iterations: 50,
                 change: 3.5,
             },
+            Error::InvalidVarianceFactor { factor: -1.0 },
         ];
         for e in &all {
             match e {
@@ -679,7 +687,8 @@ mod tests {
                 | Error::InvalidLock { .. }
                 | Error::CentreOutOfRange { .. }
                 | Error::NoRedundancy { .. }
-                | Error::NotConverged { .. } => {}
+                | Error::NotConverged { .. }
+                | Error::InvalidVarianceFactor { .. } => {}
             }
         }
         all

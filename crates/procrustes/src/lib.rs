@@ -78,7 +78,8 @@ pub mod uncertainty;
 mod warning;
 
 pub use adjust::{
-    adjust, transform_point, AdjustOptions, Adjustment, Centre, Cov3, Locks, PARAMETER_COUNT,
+    adjust, transform_point, transform_points, AdjustOptions, Adjustment, Centre, Cov3, Locks,
+    PARAMETER_COUNT,
 };
 pub use error::{Axis, Error, Frame};
 pub use fit::{fit, Fit, FitOptions, DIAGNOSTICS_LIMIT};

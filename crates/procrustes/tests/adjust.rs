@@ -6,8 +6,8 @@
 use procrustes::nalgebra::{Matrix3, SMatrix, Vector3};
 use procrustes::rotation::CardanAngles;
 use procrustes::{
-    adjust, fit, transform_point, AdjustOptions, Centre, Cov3, Error, FitOptions, Frame, Locks,
-    Similarity,
+    adjust, fit, transform_point, transform_points, AdjustOptions, Centre, Cov3, Error, FitOptions,
+    Frame, Locks, Similarity,
 };
 use rand::{rngs::StdRng, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
@@ -814,4 +814,32 @@ fn a_levelled_lock_far_from_the_data_still_converges() {
             "{k}: {g}"
         );
     }
+}
+
+#[test]
+fn transform_points_checks_its_input() {
+    let s = scene(6, &truth());
+    let adj = adjust(&s.a, &s.b, &options(&s, Locks::default(), Centre::Origin)).unwrap();
+    let pts = [[1.0, 2.0, 3.0], [0.0, 0.0, 0.0]];
+    let covs = [iso(1e-5), iso(0.0)];
+    let out = transform_points(&adj, &pts, Some(&covs), 1.0).unwrap();
+    assert_eq!(out[0], transform_point(&adj, pts[0], &covs[0], 1.0));
+    let exact = transform_points(&adj, &pts, None, 0.0).unwrap();
+    assert_eq!(exact[1].1, [[0.0; 3]; 3]);
+    assert_eq!(
+        transform_points(&adj, &pts, None, -1.0).unwrap_err(),
+        Error::InvalidVarianceFactor { factor: -1.0 }
+    );
+    assert!(matches!(
+        transform_points(&adj, &[[0.0, f64::NAN, 0.0]], None, 1.0),
+        Err(Error::NonFinite {
+            frame: Frame::B,
+            point: 0,
+            ..
+        })
+    ));
+    assert!(matches!(
+        transform_points(&adj, &pts, Some(&covs[..1]), 1.0),
+        Err(Error::CovarianceCountMismatch { .. })
+    ));
 }

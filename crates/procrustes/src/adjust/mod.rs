@@ -106,7 +106,7 @@ mod result;
 mod start;
 
 pub use options::{AdjustOptions, Centre, Cov3, Locks, PARAMETER_COUNT, PARAMETER_NAMES};
-pub use result::{transform_point, Adjustment};
+pub use result::{transform_point, transform_points, Adjustment};
 
 use normals::{accumulate, solve, RAD_PER_DEG};
 use problem::{problem, Problem};

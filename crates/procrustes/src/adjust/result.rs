@@ -2,11 +2,12 @@
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
-use super::covariance::inverse;
+use super::covariance::{checked, inverse};
 use super::normals::{adjusted_lever, jacobian, point_jacobian};
 use super::options::{Cov3, PARAMETER_COUNT};
 use super::problem::Problem;
-use crate::Similarity;
+use crate::error::check_finite;
+use crate::{Error, Frame, Similarity};
 
 /// The rigorous adjustment `B → A`, `a = S·R·(b − c_B) + c_A + t`.
 #[derive(Clone, Debug, PartialEq)]
@@ -79,6 +80,35 @@ pub(crate) fn to_cov(m: &Matrix3<f64>) -> Cov3 {
 
 pub(crate) fn from_cov(c: &Cov3) -> Matrix3<f64> {
     Matrix3::from_fn(|i, j| c[i][j])
+}
+
+/// [`transform_point`] for many points, after checking the input.
+///
+/// `cov_b` holds one covariance per point, `None` for exact points.
+///
+/// # Errors
+/// [`Error::InvalidVarianceFactor`] unless the factor is finite and ≥ 0, and naming the point
+/// in frame B: [`Error::NonFinite`], [`Error::CovarianceCountMismatch`],
+/// [`Error::NonFiniteCovariance`], [`Error::AsymmetricCovariance`],
+/// [`Error::NegativeCovariance`].
+pub fn transform_points(
+    adj: &Adjustment,
+    points: &[[f64; 3]],
+    cov_b: Option<&[Cov3]>,
+    variance_factor: f64,
+) -> Result<Vec<([f64; 3], Cov3)>, Error> {
+    if !(variance_factor.is_finite() && variance_factor >= 0.0) {
+        return Err(Error::InvalidVarianceFactor {
+            factor: variance_factor,
+        });
+    }
+    check_finite(points, Frame::B)?;
+    let covs = checked(cov_b, Frame::B, points.len())?;
+    Ok(points
+        .iter()
+        .zip(&covs)
+        .map(|(p, c)| transform_point(adj, *p, &to_cov(c), variance_factor))
+        .collect())
 }
 
 /// Carries a point measured in B into A with its covariance
