@@ -3,6 +3,7 @@ import { h } from './dom';
 import { FRAME_COUNT } from '../state/state';
 import { unitSlug } from '../lib/units';
 import { group, type Section } from './view';
+import { adjustment } from './views/adjustment';
 import { bars } from './views/bars';
 import { errorChart, chartRange, type ChartData } from './views/chart';
 import { comparison } from './views/compare';
@@ -52,6 +53,7 @@ export function pageSections(): Section[] {
         reportHeader,
         group((c) => [c.lang], () => h('div', { class: 'panes' }), Array.from({ length: FRAME_COUNT }, (_, i) => pane(i))),
         options,
+        adjustment,
         results,
         statistics,
         residuals,

@@ -2,7 +2,8 @@
 // calculator page. Coordinates are flat Float64Arrays of x, y, z triples; the solver works in
 // whatever length unit the input has.
 /** Parses a point list as pasted or exported (CSV, semicolon/tab/space separated, with or without
- * IDs and header); throws ProcrustesError naming the line and column. */
+ * IDs and header, optionally σx, σy, σz columns named `sx`, `σx`, `sigma_x`, `ux`, `u(x)`,
+ * `std_x`…); throws ProcrustesError naming the line and column. */
 export { parsePoints } from './parse';
 
 /** Reads one number typed in a form field with the point lists' grammar; throws ProcrustesError
@@ -27,6 +28,12 @@ export { pairPoints, coordinates } from './pairing';
  * carry points through a transform, invert it, give all its forms, and score foreign results. */
 export { fit, applyTransform, invert, describeTransform, score, DEFAULT_DIAGNOSTICS_LIMIT } from './solver';
 
+/** The rigorous adjustment (Gauss–Helmert) with per-point covariances in A and B, held
+ * parameters and a centre for the translation, its tests (global, w, 3-D, MDB) and data snooping;
+ * `transformWithCovariance` carries other points into A with their covariance. The covariance
+ * helpers build the 9-per-point arrays from an instrument model, one σ, or σx, σy, σz per point. */
+export { adjust, DEFAULT_TESTS, instrumentCovariances, isotropicCovariances, sigmaCovariances, transformWithCovariance } from './adjust';
+
 /** Every failure the user can act on: `code` for programs, `details` with the figures, English `message`. */
 export { ProcrustesError } from './errors';
 
@@ -41,6 +48,8 @@ export { checkBars } from './scale-bars';
 
 /** Data shapes of the solver: options, reports, statistics, transforms. */
 export type { FitOptions, FitReport, Model, ScoreReport, Sigma, Statistics, TransformParams, TransformReport, Warning } from './types';
+/** Data shapes of the adjustment: options, report, tests, snooping steps, instrument model. */
+export type { AdjustInput, AdjustOptions, AdjustReport, Centre, GlobalTest, InstrumentModel, PointTests, SnoopStep, TestOptions } from './adjust';
 /** A parsed point list and its points. */
 export type { ParsedList, ParsedPoint, ParseNote, Separator } from './parse';
 /** The common points of two lists, and the points only one list has. */

@@ -19,7 +19,7 @@ export const DEFAULT_DIAGNOSTICS_LIMIT = 10_000;
 const triple = (a: ArrayLike<number>): [number, number, number] => [a[0], a[1], a[2]];
 
 /** Runs a wasm call and turns its failure into a ProcrustesError with an English message. */
-function wasmCall<T>(f: () => T): T {
+export function wasmCall<T>(f: () => T): T {
   try {
     return f();
   } catch (e) {
@@ -47,7 +47,8 @@ function stats(s: wasm.Stats): Statistics {
   return out;
 }
 
-function report(t: wasm.Transform): TransformReport {
+/** All forms of a wasm transform, as plain data. */
+export function report(t: wasm.Transform): TransformReport {
   const aa = t.axisAngle;
   const q = t.quaternion;
   return {

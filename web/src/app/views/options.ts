@@ -43,8 +43,13 @@ function render(c: Ctx): HTMLElement {
   const { t, act, state } = c;
   const unit = (u: Parameters<typeof unitSlug>[0]) => t(`units.${unitSlug(u)}`);
   const message = (f: Failure | null) => (f ? errorText(t, f) : null);
+  // The tolerance and the M limit follow the residual unit, converted.
   const setResidualUnit = (u: ResidualUnit) =>
-    act.update({ residualUnit: u, tolerance: { text: convertLength(state.tolerance.text, lengthFactor(state.tolerance.unit, u)), unit: u } });
+    act.update({
+      residualUnit: u,
+      tolerance: { text: convertLength(state.tolerance.text, lengthFactor(state.tolerance.unit, u)), unit: u },
+      verdict: { ...state.verdict, meanError: convertLength(state.verdict.meanError, lengthFactor(state.residualUnit, u)) },
+    });
   const setScaleUnit = (u: ScaleUnit) => act.update({ fixedScaleUnit: u, fixedScale: convertScale(state.fixedScale, u) });
   const decimals = Array.from({ length: MAX_DECIMALS + 1 }, (_, d) => ({ value: String(d), label: String(d) }));
   return h('section', { class: 'options', attrs: { 'aria-labelledby': 'options-title' } },

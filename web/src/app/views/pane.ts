@@ -6,6 +6,7 @@ import type { Outcome } from '../../state/outcome';
 import { append, h, nextId } from '../dom';
 import { errorText, warningText } from '../messages';
 import { group, type Ctx, type Section } from '../view';
+import { uncertaintyPanel } from './uncertainty';
 
 /** Selects line `line` (1-based) of a textarea, so the user sees where the error is. */
 export function selectLine(area: HTMLTextAreaElement, line: number): void {
@@ -114,6 +115,7 @@ export function pane(i: number): Section {
     [
       { deps: (c) => [c.lang, c.revision], render: (c) => inputs(c, i) },
       { deps: (c) => [c.lang, c.result.frames[i]], render: (c) => status(c, i, c.result.frames[i]) },
+      uncertaintyPanel(i),
     ],
   );
 }
