@@ -344,7 +344,8 @@ def build(name, description, rng, *, truth, n=12, cov_a='tracker', cov_b='tracke
                   'gradient and Hessian, 60-digit mpmath',
         'units': 'mm',
         'parameters': 'tx, ty, tz (mm), eX, eY, eZ (degrees), S; a = S R (b - c_B) + c_A + t, '
-                      'R = Rx(eX) Ry(eY) Rz(eZ); the cofactor is in the same units',
+                      'R = Rx(eX) Ry(eY) Rz(eZ); the cofactor is in the same units, with the design matrix '
+                      'de/dx at the adjusted B coordinates (cofactor_at_observed_b: at the observed ones)',
         'instrument': ('tracker at the origin of each frame: distance sigma 10 um + 2 um/m, both angles '
                        'sigma 1 arcsec, propagated spherical to Cartesian; noise drawn from the same '
                        'linearised model (seeded random.Random)'),
