@@ -29,7 +29,7 @@ const HOSTILE: [string, string][] = [
   [' =1+1', "' =1+1"],
 ];
 
-const row = (id: string, v = -12.5): ResidualRow => ({ order: 0, id, inFit: true, dx: v, dy: 0, dz: 1, d: 12.54, loo: NaN, overTolerance: false });
+const row = (id: string, v = -12.5): ResidualRow => ({ order: 0, id, inFit: true, dx: v, dy: 0, dz: 1, d: 12.54, loo: NaN, overTolerance: false, w: NaN, test: NaN, rejected: false, mdb: NaN });
 
 /** The first cell of a CSV line, quotes and all (a quoted cell may hold commas and CR). */
 function firstCell(line: string): string {

@@ -75,7 +75,7 @@ export function commands(env: CommandEnv): Commands {
       }
       if (!r.fit?.ok || !r.pairing?.ok) return;
       if (kind === 'residuals') download(`residuals-${stamp()}.csv`, residualCsv(r.fit.value.rows, unitSlug(state.residualUnit), state.decimals + 2), 'text/csv');
-      else download(`result-${stamp()}.json`, resultJson(state, r.fit.value, r.pairing.value, { tool: 'procrustes-calculator', ...env.meta() }), 'application/json');
+      else download(`result-${stamp()}.json`, resultJson(state, r.fit.value, r.pairing.value, { tool: 'procrustes-calculator', ...env.meta() }, r.verdict), 'application/json');
     },
   };
 }

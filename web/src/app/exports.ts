@@ -1,6 +1,8 @@
 // Exports: the residual table as CSV and the result as JSON (schema in docs/result-schema.md),
 // every number to 17 significant digits so scripts get exactly what the solver computed.
 import type { MovedPoint, ResidualRow, Solved } from '../engine/pipeline';
+import type { Rigorous } from '../engine/rigorous';
+import type { Verdict } from '../engine/verdict';
 import { csvRow } from '../lib/csv';
 import { fixed, full } from '../lib/format';
 import type { Pairing } from '../lib/pairing';
@@ -8,7 +10,8 @@ import type { FitReport, Statistics, TransformReport } from '../lib/types';
 import type { AppState } from '../state/state';
 
 export const RESULT_SCHEMA = 'procrustes-result';
-export const RESULT_VERSION = 1;
+/** 2: the rigorous adjustment, its tests and the verdict. */
+export const RESULT_VERSION = 2;
 
 /** Points carried into A, as CSV. */
 export function othersCsv(points: MovedPoint[], decimals: number): string {
@@ -17,9 +20,19 @@ export function othersCsv(points: MovedPoint[], decimals: number): string {
 }
 
 export function residualCsv(rows: ResidualRow[], unit: string, decimals: number): string {
-  const head = ['id', 'in_fit', `dx_${unit}`, `dy_${unit}`, `dz_${unit}`, `d_${unit}`, `loo_d_${unit}`].join(',');
+  const head = ['id', 'in_fit', `dx_${unit}`, `dy_${unit}`, `dz_${unit}`, `d_${unit}`, `loo_d_${unit}`, 'w_max', 't3_ratio', 'rejected', `mdb_${unit}`].join(',');
+  const opt = (v: number, d: number) => (Number.isNaN(v) ? '' : fixed(v, d));
   const body = rows.map((r) =>
-    csvRow([r.id, r.inFit ? '1' : '0', ...[r.dx, r.dy, r.dz, r.d].map((v) => fixed(v, decimals)), Number.isNaN(r.loo) ? '' : fixed(r.loo, decimals)]),
+    csvRow([
+      r.id,
+      r.inFit ? '1' : '0',
+      ...[r.dx, r.dy, r.dz, r.d].map((v) => fixed(v, decimals)),
+      opt(r.loo, decimals),
+      opt(r.w, 3),
+      opt(r.test, 3),
+      Number.isNaN(r.test) ? '' : r.rejected ? '1' : '0',
+      opt(r.mdb, decimals),
+    ]),
   );
   return [head, ...body].join('\n') + '\n';
 }
@@ -75,8 +88,46 @@ export interface ResultMeta {
   inputHash: string;
 }
 
-export function resultJson(state: AppState, solved: Solved, pairing: Pairing, meta: ResultMeta): string {
+function adjustmentJson(rig: Rigorous, state: AppState, ids: string[]): Json {
+  const a = rig.report;
+  const g = a.global;
+  return {
+    primary: rig.primary,
+    sigma0_known: rig.known,
+    centre: { kind: state.centre.kind, point: state.centre.kind === 'point' ? state.centre.point : null },
+    parameter_order: ['tx', 'ty', 'tz', 'ex_degrees', 'ey_degrees', 'ez_degrees', 'scale'],
+    parameters: a.parameters,
+    free: a.free,
+    sigma: a.sigma.map(nan),
+    covariance: rows3(a.covariance, 7),
+    correlation: rows3(a.correlation.map((x) => (Number.isFinite(x) ? x : 0)), 7),
+    iterations: a.iterations,
+    redundancy: a.redundancy,
+    omega: a.omega,
+    sigma0: a.sigma0,
+    global_test: { tested: g.tested, alpha: a.testOptions.alpha, critical: nan(g.critical), p_value: nan(g.pValue), passed: g.passed },
+    outlier_tests: { alpha0: a.testOptions.alpha0, beta: a.testOptions.beta, w_critical: nan(a.tests.wCritical), t3_critical: nan(a.tests.t3Critical), largest: a.tests.largest >= 0 ? ids[a.tests.largest] : null },
+    snooping: a.snooping.map((s) => ({ removed: ids[s.point] ?? null, statistic: s.statistic, critical: s.critical, omega: s.omega, sigma0: s.sigma0 })),
+  };
+}
+
+function pointTestJson(rig: Rigorous | null, i: number): Record<string, Json> {
+  if (!rig) return {};
+  const a = rig.report;
+  const three = (v: Float64Array) => [nan(v[3 * i]), nan(v[3 * i + 1]), nan(v[3 * i + 2])];
+  return {
+    w: three(a.tests.w),
+    t3: nan(a.tests.t3[i]),
+    rejected: a.tests.rejected[i],
+    mdb: three(a.tests.mdb),
+    mdb3: nan(a.tests.mdb3[i]),
+    redundancy_numbers: three(a.redundancyNumbers),
+  };
+}
+
+export function resultJson(state: AppState, solved: Solved, pairing: Pairing, meta: ResultMeta, verdict: Verdict | null = null): string {
   const r: FitReport = solved.report;
+  const rig = solved.rigorous;
   const ids = pairing.pairs.map((p) => p.id);
   const e = r.residuals;
   const doc: Json = {
@@ -97,7 +148,8 @@ export function resultJson(state: AppState, solved: Solved, pairing: Pairing, me
       rotation_arcsec: r.sigma.rotationArcsec,
       scale_ppm: nan(r.sigma.scalePpm),
     },
-    covariance: rows3(r.covariance, r.parameterCount),
+    // The closed form's covariance; the adjustment's, when it is the result shown, is in `adjustment`.
+    covariance: rig?.primary ? null : rows3(r.covariance, r.parameterCount),
     statistics: {
       used: statsJson(r.used, ids),
       all: statsJson(r.all, ids),
@@ -112,7 +164,10 @@ export function resultJson(state: AppState, solved: Solved, pairing: Pairing, me
       dz: e[3 * i + 2],
       d: r.distances[i],
       leave_one_out: r.leaveOneOut ? nan(r.leaveOneOut[i]) : null,
+      ...pointTestJson(rig, i),
     })),
+    adjustment: rig ? adjustmentJson(rig, state, ids) : null,
+    verdict: verdict ? { passed: verdict.passed, rules: verdict.rules.map((x) => ({ code: x.code, passed: x.passed, value: x.value, limit: x.limit, point: x.point >= 0 ? ids[x.point] : null })) } : null,
     unmatched: { a: pairing.onlyA, b: pairing.onlyB.map((p) => p.id) },
     warnings: r.warnings.map((w) => ({ code: w.code, message: w.message })),
   };
