@@ -71,6 +71,7 @@ mod moments;
 pub mod rotation;
 mod scale_bar;
 pub mod similarity;
+pub mod snooping;
 mod solve;
 mod statistics;
 pub mod testing;
@@ -87,7 +88,12 @@ pub use message::{Details, Value};
 pub use model::Model;
 pub use nalgebra;
 pub use scale_bar::{check_scale_bars, BarLengths, ScaleBar, ScaleBarCheck};
+pub use instrument::{point_covariance, point_covariances, Instrument};
 pub use similarity::Similarity;
+pub use snooping::{snoop, SnoopEnd, SnoopStep, Snooping};
 pub use statistics::{distance, score, Statistics};
+pub use testing::{
+    global_test, largest, point_tests, test_adjustment, GlobalTest, PointTest, TestOptions,
+};
 pub use uncertainty::Uncertainty;
 pub use warning::Warning;

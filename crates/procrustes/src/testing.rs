@@ -57,7 +57,7 @@ use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 use crate::distributions::{
     chi2_sf, chi2_upper_quantile, f_sf, f_upper_quantile, non_centrality, non_centrality_f,
 };
-use crate::Error;
+use crate::{Adjustment, Error};
 
 type Cov3 = [[f64; 3]; 3];
 
@@ -398,6 +398,27 @@ fn studentize(w: f64, omega: f64, r: f64) -> f64 {
     }
     let s2 = (omega - w * w).max(0.0) / (r - 1.0);
     w / s2.sqrt()
+}
+
+/// The global and point tests of an adjustment.
+///
+/// # Errors
+/// As [`global_test`] and [`point_tests`].
+pub fn test_adjustment(
+    adjustment: &Adjustment,
+    options: &TestOptions,
+) -> Result<(GlobalTest, Vec<Option<PointTest>>), Error> {
+    let global = global_test(adjustment.omega, adjustment.redundancy, options)?;
+    let tests = point_tests(
+        &adjustment.residuals,
+        &adjustment.weights,
+        &adjustment.residual_cofactors,
+        &adjustment.in_fit,
+        adjustment.omega,
+        adjustment.redundancy,
+        options,
+    )?;
+    Ok((global, tests))
 }
 
 /// The point whose 3-D test is largest relative to its critical value, `t3/t3_critical`
