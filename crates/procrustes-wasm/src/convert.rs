@@ -40,7 +40,7 @@ pub(crate) fn model(kind: &str, fixed_scale: f64) -> Result<Model, JsError> {
     Ok(model)
 }
 
-fn json_string(s: &str) -> String {
+pub(crate) fn json_string(s: &str) -> String {
     let mut out = String::from("\"");
     for c in s.chars() {
         match c {

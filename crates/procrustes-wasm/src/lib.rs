@@ -6,9 +6,11 @@
 
 use wasm_bindgen::prelude::*;
 
+mod adjust;
 mod convert;
 mod results;
 
+pub use adjust::{adjust, transform_points, AdjustResult, TransformedPoints};
 pub use results::{FitResult, ScaleBarResult, Score, Stats, Transform};
 
 use convert::{error, model, triples};

@@ -21,6 +21,12 @@ impl Transform {
     }
 }
 
+impl From<Similarity> for Transform {
+    fn from(t: Similarity) -> Self {
+        Transform(t)
+    }
+}
+
 #[wasm_bindgen]
 impl Transform {
     /// A transform from S, R (9 numbers, row by row) and T (3 numbers).
