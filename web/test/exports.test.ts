@@ -48,7 +48,7 @@ describe('CSV exports neutralise formula IDs', () => {
   });
 
   it.each(HOSTILE)('othersCsv: %j', (id, cell) => {
-    const points: MovedPoint[] = [{ id, line: 1, xyz: [-12.5, 0, 3] }];
+    const points: MovedPoint[] = [{ id, line: 1, xyz: [-12.5, 0, 3], sigma: [NaN, NaN, NaN] }];
     const csv = othersCsv(points, 1);
     const body = csv.slice(csv.indexOf('\n') + 1);
     expect(firstCell(body)).toBe(cell);
@@ -62,7 +62,7 @@ describe('CSV exports neutralise formula IDs', () => {
 
   it('no cell of either export starts with a trigger unless it is a plain number', () => {
     const ids = HOSTILE.map(([id]) => id);
-    const csvs = [residualCsv(ids.map((id) => row(id)), 'um', 2), othersCsv(ids.map((id) => ({ id, line: 1, xyz: [-1, -2, -3] })), 2)];
+    const csvs = [residualCsv(ids.map((id) => row(id)), 'um', 2), othersCsv(ids.map((id) => ({ id, line: 1, xyz: [-1, -2, -3] as [number, number, number], sigma: [NaN, NaN, NaN] as [number, number, number] })), 2)];
     for (const csv of csvs) {
       for (const line of csv.split('\n').slice(1, -1)) {
         const first = firstCell(line).replace(/^"/, '');
@@ -73,7 +73,7 @@ describe('CSV exports neutralise formula IDs', () => {
 
   it('the other-points CSV reads back with the same IDs (the apostrophe is dropped again)', () => {
     const ids = ['=1+1', '@SUM(1)', '-1+1', 'P 1'];
-    const csv = othersCsv(ids.map((id, i) => ({ id, line: i + 1, xyz: [i, -i, 0.5] })), 4);
+    const csv = othersCsv(ids.map((id, i) => ({ id, line: i + 1, xyz: [i, -i, 0.5] as [number, number, number], sigma: [NaN, NaN, NaN] as [number, number, number] })), 4);
     const back = parsePoints(csv);
     expect(back.points.map((p) => p.id)).toEqual(ids);
     expect(back.points.map((p) => p.xyz[1])).toEqual([0, -1, -2, -3]);

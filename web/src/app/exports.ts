@@ -15,8 +15,10 @@ export const RESULT_VERSION = 2;
 
 /** Points carried into A, as CSV. */
 export function othersCsv(points: MovedPoint[], decimals: number): string {
-  const rows = points.map((p) => csvRow([p.id, ...p.xyz.map((c) => fixed(c, decimals))]));
-  return ['id,x,y,z', ...rows].join('\n') + '\n';
+  // σ columns only where the adjustment gave them.
+  const withSigma = points.some((p) => Number.isFinite(p.sigma[0]));
+  const rows = points.map((p) => csvRow([p.id, ...p.xyz.map((c) => fixed(c, decimals)), ...(withSigma ? p.sigma.map((c) => fixed(c, decimals)) : [])]));
+  return [withSigma ? 'id,x,y,z,sx,sy,sz' : 'id,x,y,z', ...rows].join('\n') + '\n';
 }
 
 export function residualCsv(rows: ResidualRow[], unit: string, decimals: number): string {

@@ -12,7 +12,8 @@ import { lengthFactor, type ResidualUnit } from '../lib/units';
 import { attempt, failure, type Failure, type Outcome } from '../state/outcome';
 import type { AppState } from '../state/state';
 import { memoLast, memoText } from './memo';
-import { rigorous, type Rigorous } from './rigorous';
+import { frameCovariances, rigorous, type Rigorous } from './rigorous';
+import { transformWithCovariance } from '../lib/adjust';
 import { verdictOf, type Verdict } from './verdict';
 
 /** One common point in the residual table, residuals in the residual unit. */
@@ -52,6 +53,8 @@ export interface MovedPoint {
   id: string;
   line: number;
   xyz: [number, number, number];
+  /** 1σ in A from the transform's covariance and the point's own (input unit); NaN without one. */
+  sigma: [number, number, number];
 }
 
 /** The typed option fields, checked: null where the text is fine (or not needed). */
@@ -186,13 +189,31 @@ function adjustedReport(r: Rigorous, closed: FitReport, a: Float64Array): FitRep
   };
 }
 
+/** Sets each moved point's σ in A: the transform's covariance and the point's own (σ columns of
+ * its list, else frame B's uncertainty model; exact where there is none). */
+function withSigma(moved: MovedPoint[], rig: Rigorous, lists: ParsedList[], state: AppState): void {
+  let k = 0;
+  for (const list of lists) {
+    if (list.points.length === 0) continue;
+    const all = list.points.map((_, i) => i);
+    const own = frameCovariances(state.frames[1].uncertainty, list, all, state.inputUnit);
+    const cov = own.ok && own.value !== 'unknown' ? own.value : null;
+    const out = transformWithCovariance(rig.report, coordinates(list, all), cov);
+    all.forEach((i) => {
+      const c = out.cov;
+      moved[k + i].sigma = [Math.sqrt(c[9 * i]), Math.sqrt(c[9 * i + 4]), Math.sqrt(c[9 * i + 8])];
+    });
+    k += list.points.length;
+  }
+}
+
 /** Points measured in B (B-only points of the common lists, then the "other points" pane),
  * carried into A. */
 export function transformOthers(report: FitReport, lists: ParsedList[]): MovedPoint[] {
   return lists.flatMap((list) => {
     if (list.points.length === 0) return [];
     const moved = applyTransform(report.transform, coordinates(list, list.points.map((_, i) => i)));
-    return list.points.map((p, i): MovedPoint => ({ id: p.id ?? String(i + 1), line: p.line, xyz: [moved[3 * i], moved[3 * i + 1], moved[3 * i + 2]] }));
+    return list.points.map((p, i): MovedPoint => ({ id: p.id ?? String(i + 1), line: p.line, xyz: [moved[3 * i], moved[3 * i + 1], moved[3 * i + 2]], sigma: [NaN, NaN, NaN] }));
   });
 }
 
@@ -239,11 +260,17 @@ export function createEngine(): (state: AppState) => Result {
     const uv = u.value ?? NaN;
     return attempt(() => checkBars(list.value, nominal.value as number, uv, c.methods, externals));
   });
-  const others = memoLast((r: FitReport, b: ParsedList, p: Pairing, text: Outcome<ParsedList> | null): Outcome<MovedPoint[]> | null => {
+  const others = memoLast((r: FitReport, rig: Rigorous | null, b: ParsedList, p: Pairing, text: Outcome<ParsedList> | null, key: string): Outcome<MovedPoint[]> | null => {
+    void key;
     const onlyB = { ...b, points: p.onlyB.map((q) => b.points[q.b]) };
     if (!text && onlyB.points.length === 0) return null;
     if (text && !text.ok) return text;
-    return attempt(() => transformOthers(r, text ? [onlyB, text.value] : [onlyB]));
+    const lists = text ? [onlyB, text.value] : [onlyB];
+    return attempt(() => {
+      const moved = transformOthers(r, lists);
+      if (rig) withSigma(moved, rig, lists, current);
+      return moved;
+    });
   });
   // External lists keep their identity while their texts do, so the comparison stays cached.
   const externalInputs = memoLast((names: string, ...lists: (Outcome<ParsedList> | null)[]): ExternalInput[] => {
@@ -302,7 +329,7 @@ export function createEngine(): (state: AppState) => Result {
     const fixedScale = model.value.kind === 'fixed_scale' ? model.value.scale : undefined;
     out.comparison = compared(a.value, b.value, p, report, fixedScale, ext);
     if (state.bars.text.trim() !== '') out.bars = bars(out.comparison, barsCached(state.bars.text), nominal, uncertainty, ext);
-    out.others = others(report, b.value, p, parseCached(state.otherPoints));
+    out.others = others(report, adj.rig.ok ? adj.rig.value : null, b.value, p, parseCached(state.otherPoints), adjustKey(state));
     out.verdict = verdicts(out.fit.ok ? out.fit.value : null, tolerance, state.verdict.meanError, state.verdict.barRatio, out.bars?.ok ? out.bars.value : null);
     return out;
   };

@@ -190,6 +190,7 @@ const ui = {
   'vectors.plan': 'Plan (x, y)',
   'vectors.elevation': 'Elevation (x, z)',
   'vectors.key': 'Filled: in the fit; hollow with a dashed arrow: out of the fit; red: the worst point in the fit.',
+  'others.sigma': 'σ{axis} ({unit})',
   'others.title': 'Transform other points',
   'others.input': 'Points measured in B (ID, x, y, z)',
   'others.result': 'Points in A',

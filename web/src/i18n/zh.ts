@@ -191,6 +191,7 @@ export const zh: Catalogue = {
   'vectors.plan': '平面 (x, y)',
   'vectors.elevation': '立面 (x, z)',
   'vectors.key': '实心：参与计算；空心虚线箭头：未参与计算；红色：参与计算的点中最差的点。',
+  'others.sigma': 'σ{axis} ({unit})',
   'others.title': '转换其他点',
   'others.input': '在 B 中测得的点 (点号, x, y, z)',
   'others.result': '转换到 A 中的点',

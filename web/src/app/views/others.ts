@@ -1,6 +1,6 @@
 // "Transform other points": points measured in B, carried into A.
 import { fixed } from '../../lib/format';
-import { coordinateDecimals } from '../../lib/units';
+import { coordinateDecimals, lengthFactor, unitSlug } from '../../lib/units';
 import { data, h, nextId } from '../dom';
 import { errorText } from '../messages';
 import { group, type Ctx, type Section } from '../view';
@@ -31,12 +31,22 @@ function output(c: Ctx): HTMLElement {
     return el;
   }
   const decimals = coordinateDecimals(c.state.inputUnit) + 1;
+  const withSigma = moved.value.some((p) => Number.isFinite(p.sigma[0]));
+  const f = lengthFactor(c.state.inputUnit, c.state.residualUnit);
   el.append(
     h('h3', {}, t('others.result')),
     h('div', { class: 'scroll' },
       h('table', { attrs: { 'data-testid': 'others-table' } },
-        h('thead', {}, h('tr', {}, h('th', { attrs: { scope: 'col' } }, t('residuals.id')), ['x', 'y', 'z'].map((a) => h('th', { attrs: { scope: 'col' } }, data(a, 'axis'))))),
-        h('tbody', {}, moved.value.map((p) => h('tr', {}, h('th', { attrs: { scope: 'row' } }, data(p.id, 'id')), p.xyz.map((v) => h('td', {}, data(fixed(v, decimals))))))),
+        h('thead', {}, h('tr', {},
+          h('th', { attrs: { scope: 'col' } }, t('residuals.id')),
+          ['x', 'y', 'z'].map((a) => h('th', { attrs: { scope: 'col' } }, data(a, 'axis'))),
+          withSigma ? ['x', 'y', 'z'].map((a) => h('th', { attrs: { scope: 'col' } }, t('others.sigma', { axis: a, unit: t(`units.${unitSlug(c.state.residualUnit)}`) }))) : null,
+        )),
+        h('tbody', {}, moved.value.map((p) => h('tr', {},
+          h('th', { attrs: { scope: 'row' } }, data(p.id, 'id')),
+          p.xyz.map((v) => h('td', {}, data(fixed(v, decimals)))),
+          withSigma ? p.sigma.map((v) => h('td', {}, data(fixed(v * f, c.state.decimals)))) : null,
+        ))),
       ),
     ),
     h('button', { class: 'no-print', attrs: { type: 'button', 'data-testid': 'others-download', 'data-focus': 'others-download' }, on: { click: () => c.act.download('others') } }, t('others.download')),
@@ -49,6 +59,6 @@ export const others: Section = group(
   (c) => h('section', { class: 'others', attrs: { 'aria-labelledby': 'others-title' } }, h('h2', { id: 'others-title' }, c.t('others.title'))),
   [
     { deps: (c) => [c.lang, c.revision], render: input },
-    { deps: (c) => [c.lang, c.result.others, c.result.fit?.ok, c.state.inputUnit], render: output },
+    { deps: (c) => [c.lang, c.result.others, c.result.fit?.ok, c.state.inputUnit, c.state.residualUnit, c.state.decimals], render: output },
   ],
 );
