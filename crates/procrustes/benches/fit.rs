@@ -2,14 +2,18 @@
 //! pass that reads every coordinate (the memory-speed floor). Criterion prints Melem/s (million
 //! point pairs per second); the summary at the end prints fit time over baseline time.
 //!
+//! The rigorous adjustment of 1 000 points with full covariances in both frames is timed against
+//! the closed-form fit of the same points (diagnostics off, and as the page runs it).
+//!
 //! Run with `cargo bench -p procrustes`.
 
 use std::hint::black_box;
 use std::time::Instant;
 
 use criterion::{criterion_group, BenchmarkId, Criterion, Throughput};
+use procrustes::nalgebra::{Matrix3, Vector3};
 use procrustes::rotation::CardanAngles;
-use procrustes::{fit, FitOptions, Similarity};
+use procrustes::{adjust, fit, AdjustOptions, Cov3, FitOptions, Similarity};
 
 const SIZES: [usize; 4] = [10, 1_000, 100_000, 1_000_000];
 
@@ -42,6 +46,22 @@ fn data(n: usize) -> (Vec<[f64; 3]>, Vec<[f64; 3]>) {
     (a, b)
 }
 
+/// Full, anisotropic covariances of a tracker at `station`: 10 µm along the line of sight,
+/// 5 µm + 2.5 µrad across it (mm).
+fn covariances(points: &[[f64; 3]], station: [f64; 3]) -> Vec<Cov3> {
+    points
+        .iter()
+        .map(|p| {
+            let d = Vector3::from(*p) - Vector3::from(station);
+            let u = d / d.norm();
+            let across = 5e-3 + 2.5e-6 * d.norm();
+            let uu = u * u.transpose();
+            let c: Matrix3<f64> = uu * 1e-4 + (Matrix3::identity() - uu) * (across * across);
+            core::array::from_fn(|i| core::array::from_fn(|j| c[(i, j)]))
+        })
+        .collect()
+}
+
 fn baseline(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
     a.iter()
         .zip(b)
@@ -62,6 +82,77 @@ fn bench(c: &mut Criterion) {
         });
     }
     group.finish();
+
+    let (a, b) = data(ADJUST_POINTS);
+    let (ca, cb) = (
+        covariances(&a, [100.0, 200.0, 1500.0]),
+        covariances(&b, [-300.0, 50.0, 1400.0]),
+    );
+    let options = AdjustOptions {
+        cov_a: Some(&ca),
+        cov_b: Some(&cb),
+        ..Default::default()
+    };
+    let closed = FitOptions {
+        diagnostics_limit: 0,
+        ..Default::default()
+    };
+    let mut group = c.benchmark_group("adjust");
+    group.bench_function(BenchmarkId::new("closed_form", ADJUST_POINTS), |z| {
+        z.iter(|| fit(black_box(&a), black_box(&b), &closed).unwrap())
+    });
+    group.bench_function(BenchmarkId::new("rigorous", ADJUST_POINTS), |z| {
+        z.iter(|| adjust(black_box(&a), black_box(&b), &options).unwrap())
+    });
+    group.finish();
+}
+
+/// Points of the rigorous adjustment's benchmark.
+const ADJUST_POINTS: usize = 1_000;
+
+fn adjust_summary() {
+    let (a, b) = data(ADJUST_POINTS);
+    let (ca, cb) = (
+        covariances(&a, [100.0, 200.0, 1500.0]),
+        covariances(&b, [-300.0, 50.0, 1400.0]),
+    );
+    let options = AdjustOptions {
+        cov_a: Some(&ca),
+        cov_b: Some(&cb),
+        ..Default::default()
+    };
+    let closed = FitOptions {
+        diagnostics_limit: 0,
+        ..Default::default()
+    };
+    let iterations = adjust(&a, &b, &options).map_or(0, |r| r.iterations);
+    let reps = 20;
+    let time = |f: &mut dyn FnMut()| {
+        median(15, || {
+            for _ in 0..reps {
+                f();
+            }
+        }) / reps as f64
+    };
+    let tr = time(&mut || {
+        black_box(adjust(black_box(&a), black_box(&b), &options).unwrap());
+    });
+    let tc = time(&mut || {
+        black_box(fit(black_box(&a), black_box(&b), &closed).unwrap());
+    });
+    let td = time(&mut || {
+        black_box(fit(black_box(&a), black_box(&b), &FitOptions::default()).unwrap());
+    });
+    println!(
+        "\n  rigorous adjustment of {ADJUST_POINTS} points, full covariances in A and B \
+         ({iterations} iterations): {:.3} ms; {:.1} × the closed form ({:.3} ms), {:.1} × the \
+         closed form with diagnostics ({:.3} ms)",
+        tr * 1e3,
+        tr / tc,
+        tc * 1e3,
+        tr / td,
+        td * 1e3
+    );
 }
 
 /// Median seconds of `runs` calls.
@@ -104,4 +195,5 @@ fn main() {
     benches();
     Criterion::default().configure_from_args().final_summary();
     summary();
+    adjust_summary();
 }
