@@ -16,21 +16,21 @@ fn as_covariances(flat: &[f64]) -> Option<&[Cov3]> {
     (rest.is_empty() && rest_rows.is_empty()).then_some(covs)
 }
 
-fn covariances<'a>(flat: &'a [f64], what: &str) -> Result<&'a [Cov3], JsError> {
+pub(crate) fn covariances<'a>(flat: &'a [f64], what: &str) -> Result<&'a [Cov3], JsError> {
     as_covariances(flat).ok_or_else(|| shape_error(what, 9))
 }
 
 // The converters below return the error as `code<TAB>details`, so native tests can read it
 // (a `JsError` only exists in wasm).
 
-fn locks(values: &[f64]) -> Result<Locks, String> {
+pub(crate) fn locks(values: &[f64]) -> Result<Locks, String> {
     let Ok(values) = <[f64; PARAMETER_COUNT]>::try_from(values) else {
         return Err(format!("lock_count\t{{\"given\":{}}}", values.len()));
     };
     Ok(Locks(values.map(|v| (!v.is_nan()).then_some(v))))
 }
 
-fn centre(kind: &str, point: u32) -> Result<Centre, String> {
+pub(crate) fn centre(kind: &str, point: u32) -> Result<Centre, String> {
     match kind {
         "origin" => Ok(Centre::Origin),
         "centroid" => Ok(Centre::Centroid),
@@ -140,7 +140,7 @@ impl TransformedPoints {
 
 /// The result of a rigorous adjustment, `B → A`.
 #[wasm_bindgen]
-pub struct AdjustResult(Adjustment);
+pub struct AdjustResult(pub(crate) Adjustment);
 
 impl AdjustResult {
     /// The core's result, for other bindings (the tests of the adjustment).

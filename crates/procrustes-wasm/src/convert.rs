@@ -78,7 +78,12 @@ fn members(details: &[(&'static str, Value)]) -> String {
 }
 
 pub(crate) fn error(e: &Error) -> JsError {
-    JsError::new(&format!("{}\t{{{}}}", e.code(), members(&e.details())))
+    JsError::new(&error_text(e))
+}
+
+/// `code<TAB>details-json`, the message of [`error`]'s `JsError`.
+pub(crate) fn error_text(e: &Error) -> String {
+    format!("{}\t{{{}}}", e.code(), members(&e.details()))
 }
 
 /// A warning as a JSON object: `code` and the figures it carries.

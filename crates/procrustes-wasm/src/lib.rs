@@ -9,9 +9,11 @@ use wasm_bindgen::prelude::*;
 mod adjust;
 mod convert;
 mod results;
+mod testing;
 
 pub use adjust::{adjust, transform_points, AdjustResult, TransformedPoints};
 pub use results::{FitResult, ScaleBarResult, Score, Stats, Transform};
+pub use testing::{instrument_covariances, snoop, test_adjustment_js, SnoopResult, Tests};
 
 use convert::{error, model, triples};
 

@@ -263,6 +263,7 @@ const ui = {
   'stats.known': 'known a priori (σ given): σ0 = 1',
   'stats.estimated': 'estimated (no σ given): unit weights',
   'stats.sigma0': 'σ̂0 (a posteriori, unitless)',
+  'stats.sigma0Length': 'σ̂0 (a posteriori, of a coordinate)',
   'stats.redundancy': 'Redundancy r',
   'stats.global': 'Global test',
   'stats.globalLine': 'Ω = {omega}, χ²({r}) critical {critical} at α = {alpha}; p = {p}',

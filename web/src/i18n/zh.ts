@@ -264,6 +264,7 @@ export const zh: Catalogue = {
   'stats.known': '先验已知（已给出 σ）：σ0 = 1',
   'stats.estimated': '估计值（未给出 σ）：等权',
   'stats.sigma0': 'σ̂0（验后，无单位）',
+  'stats.sigma0Length': 'σ̂0（验后，单个坐标）',
   'stats.redundancy': '多余观测数 r',
   'stats.global': '整体检验',
   'stats.globalLine': 'Ω = {omega}，χ²({r}) 在 α = {alpha} 时的临界值 {critical}；p = {p}',

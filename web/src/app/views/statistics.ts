@@ -58,7 +58,8 @@ function render(c: Ctx): HTMLElement {
   const pct = (x: number) => `${Number((x * 100).toPrecision(3))} %`;
   const rows: [MessageKey, string][] = [
     ['stats.model', t(rig.known ? 'stats.known' : 'stats.estimated')],
-    ['stats.sigma0', fixed(adj.sigma0, 3)],
+    // With unit weights (σ = 1 in the input unit) σ̂0 is a length; with stated σ, a ratio.
+    rig.known ? ['stats.sigma0', fixed(adj.sigma0, 3)] : ['stats.sigma0Length', `${fixed(adj.sigma0 * fit.residualFactor, c.state.decimals)} ${t(`units.${unitSlug(c.state.residualUnit)}`)}`],
     ['stats.redundancy', String(adj.redundancy)],
     ['stats.global', g.tested ? t('stats.globalLine', { omega: fixed(g.omega, 2), r: g.redundancy, critical: fixed(g.critical, 2), p: sigma(g.pValue), alpha: pct(lv.alpha) }) : t('stats.globalUntested')],
     ['stats.levels', t('stats.levelsLine', { alpha0: pct(lv.alpha0), beta: pct(lv.beta), w: fixed(adj.tests.wCritical, 2), t3: fixed(adj.tests.t3Critical, 2) })],
