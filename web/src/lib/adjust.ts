@@ -2,7 +2,7 @@
 // wasm objects freed at once. Covariances are flat Float64Arrays of 3×3 matrices, row by row,
 // one per point, in the input's length unit squared.
 import * as wasm from '../../pkg/procrustes_wasm.js';
-import { ProcrustesError } from './errors';
+import { fromWasm, ProcrustesError } from './errors';
 import { report as transformReport, wasmCall } from './solver';
 import type { TransformReport } from './types';
 import { ensureWasm } from './wasm';
@@ -38,7 +38,8 @@ export interface AdjustOptions {
   /** Most Gauss–Helmert iterations (50 by default). */
   maxIterations?: number;
   tests?: TestOptions;
-  /** Iterative data snooping: remove the worst rejected point and adjust again, while one is. */
+  /** Iterative data snooping: take the worst rejected point out and adjust again, while one is
+   * rejected; the report is the final adjustment. */
   snooping?: boolean;
 }
 
@@ -63,8 +64,13 @@ export interface PointTests {
   w: Float64Array;
   /** ê / (σ0·√Q_ê) per coordinate, 3 per point. */
   standardized: Float64Array;
+  /** Whether each coordinate has a w-test (its redundancy is not ~0), 3 per point. */
+  controlled: boolean[];
   /** The 3-D outlier statistic per point. */
   t3: Float64Array;
+  /** Degrees of freedom of each point's 3-D test: 3, fewer where directions are not
+   * controlled, 0 out of the fit. */
+  t3Dof: Uint8Array;
   rejected: boolean[];
   /** Minimal detectable bias per coordinate, 3 per point, in the length unit. */
   mdb: Float64Array;
@@ -73,18 +79,28 @@ export interface PointTests {
   /** P(statistic > t3) under H0, per point. */
   pValue: Float64Array;
   wCritical: number;
+  /** The 3-D test's critical value for the most degrees of freedom any point has (3 unless no
+   * point is fully controlled); per point in t3Criticals. */
   t3Critical: number;
-  /** The point in the fit with the smallest p-value of the 3-D test, or −1. */
+  t3Criticals: Float64Array;
+  /** The point whose 3-D test is largest relative to its critical value, or −1. */
   largest: number;
 }
 
-/** One step of data snooping: the point removed and the adjustment without it. */
+/** One round of data snooping: the adjustment of the round, its worst point and whether that
+ * point was taken out after it (the last round is clean, or ends the snooping). */
 export interface SnoopStep {
+  /** The point with the largest test, or −1. */
   point: number;
+  /** Its 3-D statistic and critical value. */
   statistic: number;
   critical: number;
+  /** Its largest |w|. */
+  wMax: number;
   omega: number;
   sigma0: number;
+  redundancy: number;
+  removed: boolean;
 }
 
 /** What the adjustment was given, normalised; transformWithCovariance adjusts it again. */
@@ -128,8 +144,12 @@ export interface AdjustReport {
   testOptions: TestOptions;
   global: GlobalTest;
   tests: PointTests;
-  /** Empty unless `snooping` was asked. */
+  /** The rounds of data snooping, empty unless asked; the report is then the last round's. */
   snooping: SnoopStep[];
+  /** How snooping ended: clean, no redundancy left to take out another point, or a refit that
+   * failed (its error in snoopError); null without snooping. */
+  snoopEnd: 'clean' | 'redundancy_exhausted' | 'refit_failed' | null;
+  snoopError: ProcrustesError | null;
   input: AdjustInput;
 }
 
@@ -229,46 +249,58 @@ function distances(residuals: Float64Array): Float64Array {
   return Float64Array.from({ length: residuals.length / 3 }, (_, i) => Math.hypot(residuals[3 * i], residuals[3 * i + 1], residuals[3 * i + 2]));
 }
 
-function pointTests(r: wasm.AdjustResult, t: TestOptions): { global: GlobalTest; tests: PointTests } {
-  const s = wasmCall(() => wasm.testAdjustment(r, t.alpha, t.alpha0, t.beta, t.sigma0Known));
-  try {
-    const rejected = Array.from(s.rejected, (x) => x === 1);
-    return {
-      global: {
-        omega: s.omega,
-        redundancy: s.redundancy,
-        sigma0: s.sigma0,
-        critical: s.globalCritical,
-        pValue: s.globalPValue,
-        passed: s.globalPassed,
-        tested: s.globalTested,
-      },
-      tests: {
-        w: s.w,
-        standardized: s.standardized,
-        t3: s.t3,
-        rejected,
-        mdb: s.mdb,
-        mdb3: s.mdb3,
-        pValue: s.pValue,
-        wCritical: s.wCritical,
-        t3Critical: s.t3Critical,
-        largest: largest(s.pValue, s.t3),
-      },
-    };
-  } finally {
-    s.free();
-  }
+function tests(s: wasm.Tests): { global: GlobalTest; tests: PointTests } {
+  const dof = s.t3Dof;
+  const criticals = s.t3Critical;
+  const full = Math.max(0, ...dof);
+  const at = dof.indexOf(full);
+  return {
+    global: {
+      omega: s.omega,
+      redundancy: s.redundancy,
+      sigma0: s.sigma0,
+      critical: s.globalCritical,
+      pValue: s.globalPValue,
+      passed: s.globalPassed,
+      tested: s.globalTested,
+    },
+    tests: {
+      w: s.w,
+      standardized: s.standardized,
+      controlled: Array.from(s.controlled, (x) => x === 1),
+      t3: s.t3,
+      t3Dof: dof,
+      rejected: Array.from(s.rejected, (x) => x === 1),
+      mdb: s.mdb,
+      mdb3: s.mdb3,
+      pValue: s.pValue,
+      wCritical: s.wCritical,
+      t3Critical: full > 0 && at >= 0 ? criticals[at] : NaN,
+      t3Criticals: criticals,
+      largest: s.largest,
+    },
+  };
 }
 
-/** The point with the smallest p-value (the largest t3 among equals), or −1 when none is tested. */
-function largest(p: Float64Array, t3: Float64Array): number {
-  let best = -1;
-  for (let i = 0; i < p.length; i++) {
-    if (Number.isNaN(p[i])) continue;
-    if (best < 0 || p[i] < p[best] || (p[i] === p[best] && t3[i] > t3[best])) best = i;
-  }
-  return best;
+function snoopSteps(s: wasm.SnoopResult): SnoopStep[] {
+  const point = s.stepPoint;
+  const statistic = s.stepStatistic;
+  const critical = s.stepCritical;
+  const wMax = s.stepWMax;
+  const omega = s.stepOmega;
+  const sigma0 = s.stepSigma0;
+  const redundancy = s.stepRedundancy;
+  const removed = s.stepRemoved;
+  return Array.from(point, (p, k) => ({
+    point: p,
+    statistic: statistic[k],
+    critical: critical[k],
+    wMax: wMax[k],
+    omega: omega[k],
+    sigma0: sigma0[k],
+    redundancy: redundancy[k],
+    removed: removed[k] === 1,
+  }));
 }
 
 /**
@@ -282,17 +314,46 @@ function largest(p: Float64Array, t3: Float64Array): number {
  */
 export function adjust(a: Float64Array, b: Float64Array, options: AdjustOptions = {}): AdjustReport {
   ensureWasm();
-  const input = normalise(a, b, options);
-  const testOptions = checkTests(options.tests, input.covA !== null || input.covB !== null);
-  const r = run(input);
+  const given = normalise(a, b, options);
+  const testOptions = checkTests(options.tests, given.covA !== null || given.covB !== null);
+  const { alpha, alpha0, beta, sigma0Known } = testOptions;
+  let r: wasm.AdjustResult;
+  let s: wasm.Tests;
+  let snooping: SnoopStep[] = [];
+  let snoopEnd: AdjustReport['snoopEnd'] = null;
+  let snoopError: ProcrustesError | null = null;
+  if (options.snooping) {
+    const { covA, covB, inFit, locks, centre, maxIterations } = given;
+    const index = centre.kind === 'point' ? centre.index : 0;
+    const sn = wasmCall(() => wasm.snoop(a, b, covA ?? undefined, covB ?? undefined, inFit, locks, centre.kind, index, maxIterations, alpha, alpha0, beta, sigma0Known));
+    try {
+      r = sn.result;
+      s = sn.tests;
+      snooping = snoopSteps(sn);
+      snoopEnd = sn.end as NonNullable<AdjustReport['snoopEnd']>;
+      const e = sn.endError;
+      snoopError = e === undefined ? null : fromWasm(new Error(e));
+    } finally {
+      sn.free();
+    }
+  } else {
+    r = run(given);
+    try {
+      s = wasmCall(() => wasm.testAdjustment(r, alpha, alpha0, beta, sigma0Known));
+    } catch (e) {
+      r.free();
+      throw e;
+    }
+  }
   try {
     const t = r.transform;
     const inv = t.inverse();
     const cofactor = Array.from(r.cofactor);
-    const free = Array.from(r.parameters, (_, k) => r.free[k] === 1);
-    const factor = testOptions.sigma0Known ? 1 : r.sigma0 ** 2;
+    const free = Array.from(r.freeParameters, (x) => x === 1);
+    const factor = sigma0Known ? 1 : r.sigma0 ** 2;
     const covariance = cofactor.map((q) => q * factor);
     const residuals = r.residuals;
+    const inFit = r.inFit;
     const out: AdjustReport = {
       transform: transformReport(t),
       inverse: transformReport(inv),
@@ -308,25 +369,23 @@ export function adjust(a: Float64Array, b: Float64Array, options: AdjustOptions 
       sigma0: r.sigma0,
       residuals,
       distances: distances(residuals),
-      inFit: Array.from(r.inFit, (x) => x === 1),
+      inFit: Array.from(inFit, (x) => x === 1),
       redundancyNumbers: r.redundancyNumbers,
       testOptions,
-      ...pointTests(r, testOptions),
-      snooping: options.snooping ? snoop(input, testOptions) : [],
-      input,
+      ...tests(s),
+      snooping,
+      snoopEnd,
+      snoopError,
+      // After snooping, the points it took out are out of the fit for transformWithCovariance.
+      input: { ...given, inFit },
     };
     t.free();
     inv.free();
     return out;
   } finally {
     r.free();
+    s.free();
   }
-}
-
-function snoop(input: AdjustInput, t: TestOptions): SnoopStep[] {
-  void input;
-  void t;
-  return [];
 }
 
 /**
@@ -360,22 +419,28 @@ export function transformWithCovariance(
   }
 }
 
-/** An instrument's uncertainty model: distance σ = distanceA + distanceB·L (L the distance in
- * the length unit), the angle σ horizontally and vertically, the instrument at `position`. */
+/** An instrument's uncertainty model: distance σ = distanceA + distanceB·L (distanceA in the
+ * length unit, distanceB a factor, L the distance), angle σ horizontally and vertically in
+ * radians, the instrument at `position` (the origin by default) of frame `frame` (A by
+ * default; it only names the frame in messages). */
 export interface InstrumentModel {
   distanceA: number;
   distanceB: number;
   angleH: number;
   angleV: number;
-  /** The origin by default. */
   position?: [number, number, number];
+  frame?: 'A' | 'B';
 }
 
-/** Each point's covariance from the instrument's σ, propagated from spherical to Cartesian. */
+/** Each point's covariance (9 per point) from the instrument's σ, propagated from spherical to
+ * Cartesian about the instrument.
+ * @throws ProcrustesError `invalid_instrument` naming the field, `point_at_instrument`,
+ * `point_at_zenith`, `shape`. */
 export function instrumentCovariances(points: Float64Array, model: InstrumentModel): Float64Array {
   ensureWasm();
   const position = Float64Array.from(model.position ?? [0, 0, 0]);
-  return wasmCall(() => wasm.instrumentCovariances(points, model.distanceA, model.distanceB, model.angleH, model.angleV, position));
+  const { distanceA, distanceB, angleH, angleV } = model;
+  return wasmCall(() => wasm.instrumentCovariances(points, distanceA, distanceB, angleH, angleV, position, model.frame === 'B'));
 }
 
 function checkSigma(sigma: unknown, point: number, axis: string): number {
