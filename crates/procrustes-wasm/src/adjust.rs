@@ -161,9 +161,10 @@ impl AdjustResult {
     pub fn parameters(&self) -> Vec<f64> {
         self.0.parameters.to_vec()
     }
-    /// 1 where the parameter was estimated, 0 where held.
-    #[wasm_bindgen(getter)]
-    pub fn free(&self) -> Vec<u8> {
+    /// 1 where the parameter was estimated, 0 where held. (Not `free`: that is wasm-bindgen's
+    /// destructor, and a getter of that name breaks the module's loading.)
+    #[wasm_bindgen(getter, js_name = freeParameters)]
+    pub fn free_parameters(&self) -> Vec<u8> {
         self.0.free.iter().map(|&f| f as u8).collect()
     }
     /// `Q_xx`, 7×7 row by row, in the units of the parameters.
