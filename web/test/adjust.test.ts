@@ -273,3 +273,63 @@ describe('golden adjustments (independent 60-digit Newton solver)', () => {
     });
   }
 });
+
+describe('tests and data snooping', () => {
+  const g = goldens.find((c) => c.name === 'planted-bias');
+  const input = g && {
+    a: Float64Array.from(g.a.flat() as number[]),
+    b: Float64Array.from(g.b.flat() as number[]),
+    options: { covA: flatCov(g.cov_a), covB: flatCov(g.cov_b), centre: g.centre as Centre },
+  };
+
+  it('the planted bias fails the global test and P7 is the largest, rejected point', () => {
+    expect(input).toBeDefined();
+    const r = adjust(input!.a, input!.b, input!.options);
+    expect(r.testOptions).toEqual({ alpha: 0.05, alpha0: 0.001, beta: 0.8, sigma0Known: true });
+    expect(r.global.passed).toBe(false);
+    expect(r.global.pValue).toBeLessThan(0.05);
+    expect(r.global.critical).toBeGreaterThan(r.redundancy);
+    expect(r.tests.largest).toBe(6);
+    expect(r.tests.rejected[6]).toBe(true);
+    expect(r.tests.t3Dof[6]).toBe(3);
+    expect(r.tests.t3[6]).toBeGreaterThan(r.tests.t3Critical);
+    close('w critical', r.tests.wCritical, 3.2905267314919, 1e-9);
+    close('3-D critical', r.tests.t3Critical, 16.266236196238, 1e-9);
+    expect(r.tests.controlled.every(Boolean)).toBe(true);
+    // The MDB of P7 is a length of the order of its σ times √λ0, finite.
+    expect(r.tests.mdb3[6]).toBeGreaterThan(Math.max(r.tests.mdb[18], r.tests.mdb[19], r.tests.mdb[20]) - 1e-12);
+    expect(r.snooping).toEqual([]);
+    expect(r.snoopEnd).toBeNull();
+  });
+
+  it('snooping takes P7 out first, ends clean, and the report is the last round', () => {
+    const r = adjust(input!.a, input!.b, { ...input!.options, snooping: true });
+    expect(r.snooping.length).toBeGreaterThanOrEqual(2);
+    expect(r.snooping[0]).toMatchObject({ point: 6, removed: true });
+    close('round 1 statistic', r.snooping[0].statistic, g.expected.test_3d[6], g.tolerance.test_3d_relative * g.expected.test_3d[6]);
+    close('round 1 Ω', r.snooping[0].omega, g.expected.omega, g.tolerance.omega_relative * g.expected.omega);
+    const last = r.snooping[r.snooping.length - 1];
+    expect(last.removed).toBe(false);
+    expect(r.snoopEnd).toBe('clean');
+    expect(r.snoopError).toBeNull();
+    const removed = r.snooping.filter((s) => s.removed).map((s) => s.point);
+    r.inFit.forEach((f, i) => expect(f).toBe(!removed.includes(i)));
+    expect(r.global.passed).toBe(true);
+    expect(r.tests.rejected.some(Boolean)).toBe(false);
+    close('last Ω', r.omega, last.omega, 1e-12 * last.omega);
+    expect(Number.isNaN(r.tests.t3[6])).toBe(true);
+    // Other points are carried by the final adjustment, without the removed points.
+    const moved = transformWithCovariance(r, input!.b);
+    relative('xyz', moved.xyz, Float64Array.from(input!.a, (v, i) => v + r.residuals[i]), 1e-12);
+  });
+
+  it('with σ0 estimated there is no global test, and the point tests are studentized', () => {
+    const r = adjust(input!.a, input!.b, { ...input!.options, tests: { alpha: 0.05, alpha0: 0.001, beta: 0.8, sigma0Known: false } });
+    expect(r.global.tested).toBe(false);
+    expect(r.global.passed).toBe(true);
+    expect(Number.isNaN(r.global.critical)).toBe(true);
+    // √F(1, r − 1) exceeds the normal quantile; the planted point still stands out.
+    expect(r.tests.wCritical).toBeGreaterThan(3.2905267314919);
+    expect(r.tests.largest).toBe(6);
+  });
+});
