@@ -188,6 +188,13 @@ fn exact_b_and_equal_isotropic_a_is_the_closed_form() {
         assert_eq!(adj.redundancy, f.redundancy);
         assert!((adj.sigma0() * opts.cov_a.map_or(1.0, |_| 3e-5) / f.sigma0 - 1.0).abs() < 1e-9);
         assert!(adj.iterations <= 2, "{}", adj.iterations);
+        println!(
+            "closed-form reduction: |ΔS|/S {:.1e}, |ΔR| {:.1e}, |ΔT|/L {:.1e}, {} iterations",
+            (at.scale - ft.scale).abs() / ft.scale,
+            (at.rotation - ft.rotation).amax(),
+            (at.translation - ft.translation).amax() / size,
+            adj.iterations
+        );
     }
 }
 
@@ -243,7 +250,11 @@ fn errors_in_both_frames_raise_the_scale_by_sigma_b_squared_omega_over_spread() 
         "{shift} {expected}"
     );
     assert!(shift > 1e-7, "{shift}"); // far above the convergence floor
-                                      // R is the closed form's; T follows from the centroids with the new scale.
+    println!(
+        "scale shift {shift:.4e} (σ_B²·r/tr_B = {expected:.4e}); identity S·(1 − σ_B²Ω/tr_B) = S₀ to {:.1e}",
+        (adj.transform.scale - want).abs()
+    );
+    // R is the closed form's; T follows from the centroids with the new scale.
     assert!((adj.transform.rotation - f.transform.rotation).amax() < 1e-13);
     let ma = a.iter().map(|p| Vector3::from(*p)).sum::<Vector3<f64>>() / 12.0;
     let tt = ma - adj.transform.rotation * mean * adj.transform.scale;
@@ -798,6 +809,11 @@ fn a_levelled_lock_far_from_the_data_still_converges() {
         &options(&s, Locks::levelled(), Centre::Centroid),
     )
     .unwrap();
+    println!(
+        "2° off the levelled lock: {} iterations, σ̂0 {:.0}",
+        adj.iterations,
+        adj.sigma0()
+    );
     assert!(adj.iterations < 20, "{}", adj.iterations);
     assert_eq!((adj.parameters[3], adj.parameters[4]), (0.0, 0.0));
     let x = adj.parameters;
@@ -842,4 +858,56 @@ fn transform_points_checks_its_input() {
         transform_points(&adj, &pts, Some(&covs[..1]), 1.0),
         Err(Error::CovarianceCountMismatch { .. })
     ));
+}
+
+#[test]
+fn every_subset_of_held_parameters_is_solved_exactly() {
+    // Each of the 128 subsets held near (not at) the truth, about 10 µm off at the points: held
+    // values kept bit for bit, the redundancy counts the free ones, and Ω is stationary in
+    // every free parameter.
+    let t = truth();
+    let s = scene(8, &t);
+    let mut rng = StdRng::seed_from_u64(10);
+    let (a, b) = noisy(&s, &mut rng);
+    let e = t.cardan_angles();
+    let near = [
+        12.5 + 1e-5,
+        -3.25,
+        0.75 - 2e-5,
+        e.x + 1e-4,
+        e.y,
+        e.z - 1e-4,
+        t.scale + 2e-6,
+    ];
+    for mask in 0..128u32 {
+        let mut locks = Locks::default();
+        for k in 0..7 {
+            if mask & (1 << k) != 0 {
+                locks = locks.with(k, near[k]);
+            }
+        }
+        let adj = adjust(&a, &b, &options(&s, locks, Centre::Origin))
+            .unwrap_or_else(|e| panic!("{locks:?}: {e}"));
+        let free = (0..7).filter(|&k| mask & (1 << k) == 0).count();
+        assert_eq!(adj.redundancy, 24 - free);
+        for k in 0..7 {
+            if let Some(v) = locks.0[k] {
+                assert_eq!(adj.parameters[k], v);
+                assert!(adj.cofactor[k].iter().all(|&q| q == 0.0));
+            } else {
+                let sd = adj.cofactor[k][k].sqrt();
+                let h = 1e-3 * sd;
+                let (mut p, mut m) = (adj.parameters, adj.parameters);
+                p[k] += h;
+                m[k] -= h;
+                let g = (omega_at(&p, &a, &b, &s, adj.centre_b, adj.centre_a)
+                    - omega_at(&m, &a, &b, &s, adj.centre_b, adj.centre_a))
+                    / (2.0 * h);
+                assert!(
+                    (g * sd).abs() < 1e-5 * adj.omega.max(1.0),
+                    "{locks:?} {k}: {g}"
+                );
+            }
+        }
+    }
 }

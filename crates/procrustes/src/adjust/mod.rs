@@ -112,6 +112,7 @@ use normals::{accumulate, solve, RAD_PER_DEG};
 use problem::{problem, Problem};
 use result::{finish, Vec7};
 
+use crate::similarity::{MAX_SCALE, MIN_SCALE};
 use crate::Error;
 
 /// A step below this, relative to the coordinates' size, has converged (see the module docs).
@@ -153,6 +154,10 @@ pub fn adjust(
         }
         x += step;
         iterations += 1;
+        if !(MIN_SCALE..=MAX_SCALE).contains(&x[6]) {
+            // Diverging: the data do not fit a similarity from this start.
+            return Err(Error::NotConverged { iterations, change });
+        }
         converged = change <= 1.0;
     }
 }

@@ -29,8 +29,8 @@ pub(crate) fn start(p: &Problem<'_>, locks: &Locks) -> Result<Vec7, Error> {
             let tr = (p.cov_a[i] + p.cov_b[i]).trace();
             match (p.in_fit[i], tr > 0.0 && tr.is_finite()) {
                 (false, _) => 0.0,
-                (true, true) => 3.0 / tr,
-                (true, false) => 1.0,
+                (true, true) if (3.0 / tr).is_finite() => 3.0 / tr,
+                (true, _) => 1.0,
             }
         })
         .collect();
