@@ -276,7 +276,7 @@ describe('golden adjustments (independent 60-digit Newton solver)', () => {
 
 describe('tests and data snooping', () => {
   const g = goldens.find((c) => c.name === 'planted-bias');
-  const input = g && {
+  const input: { a: Float64Array; b: Float64Array; options: AdjustOptions } | undefined = g && {
     a: Float64Array.from(g.a.flat() as number[]),
     b: Float64Array.from(g.b.flat() as number[]),
     options: { covA: flatCov(g.cov_a), covB: flatCov(g.cov_b), centre: g.centre as Centre },
