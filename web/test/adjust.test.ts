@@ -157,6 +157,13 @@ describe('bad options, refused by name', () => {
     ['β below α0', { tests: { ...tests, alpha0: 0.1, beta: 0.05 } }, 'power_below_level', { beta: 0.05, alpha0: 0.1 }],
   ];
 
+  it('refuses coordinates that are not triples, or lists of different lengths', () => {
+    expect(failure(() => adjust(a.subarray(1), b))).toMatchObject({ code: 'shape', details: { what: 'A', per: 3 } });
+    expect(failure(() => adjust(a, b.subarray(2)))).toMatchObject({ code: 'shape', details: { what: 'B', per: 3 } });
+    expect(failure(() => adjust(a, b.subarray(3))).code).toBe('length_mismatch');
+    expect(failure(() => adjust(Float64Array.from(a, (v, i) => (i === 4 ? NaN : v)), b))).toMatchObject({ code: 'non_finite', details: { point: 1, frame: 'A' } });
+  });
+
   it.each(cases)('%s → %s', (_, options, code, details) => {
     const e = failure(() => adjust(a, b, { covA, ...options }));
     expect(e.code).toBe(code);

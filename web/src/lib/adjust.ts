@@ -226,6 +226,10 @@ function checkTests(tests: TestOptions | undefined, covGiven: boolean): TestOpti
 
 /** The inputs checked and normalised: the error names the option. */
 function normalise(a: Float64Array, b: Float64Array, o: AdjustOptions): AdjustInput {
+  // Checked first, so that the covariance counts below are counted against whole points.
+  for (const [what, xyz] of [['A', a], ['B', b]] as const) {
+    if (typeof xyz?.length !== 'number' || xyz.length % 3 !== 0) throw new ProcrustesError('shape', { what, per: 3 });
+  }
   const n = pointCount(a);
   return {
     a,
