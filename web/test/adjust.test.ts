@@ -50,6 +50,14 @@ describe('the reduction to the closed form', () => {
     });
   }
 
+  it("with unit weights (σ0 estimated) gives fit()'s σ of T, of the Cardan angles and of the scale", () => {
+    const r = adjust(a, b);
+    relative('σT', r.sigma.slice(0, 3), closed.sigma.translation, 1e-9);
+    relative('σε″', r.sigma.slice(3, 6).map((v) => v * 3600), closed.sigma.cardanArcsec, 1e-9);
+    close('σS ppm', r.sigma[6] * 1e6, closed.sigma.scalePpm, 1e-9 * closed.sigma.scalePpm);
+    close('σ0', r.sigma0, closed.sigma0, 1e-9 * closed.sigma0);
+  });
+
   it('scales the covariance by σ̂0² only when σ0 is estimated', () => {
     const known = adjust(a, b, { covA: isotropicCovariances(n, 0.02) });
     const estimated = adjust(a, b, { covA: isotropicCovariances(n, 0.02), tests: { alpha: 0.05, alpha0: 0.001, beta: 0.8, sigma0Known: false } });
