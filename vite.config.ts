@@ -11,7 +11,7 @@ export default defineConfig(({ mode }) => {
     define: { __APP_VERSION__: JSON.stringify(version) },
     root: 'web',
     base: './',
-    assetsInclude: ['**/*.wasm'],
+    assetsInclude: ['**/*.wasm', '**/*.deflate'],
     plugins: single ? [viteSingleFile({ removeViteModuleLoader: true })] : [],
     build: {
       outDir: single ? 'dist/single' : 'dist/app',

@@ -44,7 +44,7 @@ describe('CSV exports neutralise formula IDs', () => {
     const body = csv.slice(csv.indexOf('\n') + 1);
     expect(firstCell(body)).toBe(cell);
     // The numbers stay plain numbers, -12.5 without an apostrophe.
-    expect(body.slice(cell.length)).toBe(',1,-12.5,0.0,1.0,12.5,\n');
+    expect(body.slice(cell.length)).toBe(',1,-12.5,0.0,1.0,12.5,,,,,\n'); // loo, w, T/Tcrit, rejected and MDB empty without tests
   });
 
   it.each(HOSTILE)('othersCsv: %j', (id, cell) => {

@@ -79,7 +79,7 @@ describe('the paper tables', () => {
 });
 
 describe('separators', () => {
-  it('splits quoted comma fields with PapaParse', () => {
+  it('splits quoted comma fields as RFC 4180 does', () => {
     expect(parsePoints('"P 1",1,2,3\n"P,2",4,5,6').points.map((p) => p.id)).toEqual(['P 1', 'P,2']);
   });
 

@@ -1,7 +1,6 @@
 // Point lists as metrologists paste them: SpatialAnalyzer and tracker CSV exports, Excel
 // ranges, PDF tables. Every error names the physical line (1-based, blank and comment lines
 // counted) and, where it applies, the 1-based field number.
-import Papa from 'papaparse';
 import { unneutralise } from './csv';
 import { checkText } from './decode';
 import { ProcrustesError, type ErrorDetails } from './errors';
@@ -82,16 +81,43 @@ function detectSeparator(all: string[]): Separator {
   return 'space';
 }
 
+/**
+ * One line's fields as RFC 4180 reads them: a field that starts with a quote (after spaces) runs
+ * to its closing quote, `""` standing for a quote; a quote elsewhere is an ordinary character.
+ */
 function splitDelimited(text: string, line: number, delimiter: string): string[] {
-  // Without a quote PapaParse would split exactly the same way, only far slower.
   if (!text.includes('"')) return text.split(delimiter);
-  const result = Papa.parse<string[]>(text, { delimiter, skipEmptyLines: false });
-  const fields = result.data[0] ?? [];
-  if (result.errors.length > 0) {
-    const column = fields.length;
-    throw new ProcrustesError('quote', { line, column });
+  const fields: string[] = [];
+  let i = 0;
+  for (;;) {
+    const start = i + (/^[ \t]*/.exec(text.slice(i))?.[0].length ?? 0);
+    if (text[start] !== '"') {
+      const end = text.indexOf(delimiter, i);
+      fields.push(text.slice(i, end < 0 ? undefined : end));
+      if (end < 0) return fields;
+      i = end + 1;
+      continue;
+    }
+    let value = '';
+    let j = start + 1;
+    for (;;) {
+      const q = text.indexOf('"', j);
+      if (q < 0) throw new ProcrustesError('quote', { line, column: fields.length + 1 });
+      value += text.slice(j, q);
+      if (text[q + 1] !== '"') {
+        j = q + 1;
+        break;
+      }
+      value += '"';
+      j = q + 2;
+    }
+    // Only spaces may stand between the closing quote and the next separator.
+    const end = text.indexOf(delimiter, j);
+    if (text.slice(j, end < 0 ? undefined : end).trim() !== '') throw new ProcrustesError('quote', { line, column: fields.length + 1 });
+    fields.push(value);
+    if (end < 0) return fields;
+    i = end + 1;
   }
-  return fields;
 }
 
 /** Reads the numbers of one list: decimal commas only with semicolons or tabs, and one decimal mark throughout. */

@@ -1,8 +1,10 @@
 // Loads the solver's wasm, inlined at build time so the page and the package need no network
-// and work from file://. Compiled synchronously on first use: the module is far below the
-// browsers' limit for main-thread compilation.
+// and work from file://. It is inlined deflated (scripts/wasm-deflate.mjs: base64 of raw wasm
+// compresses badly) and inflated and compiled synchronously on first use: the module is far
+// below the browsers' limit for main-thread compilation.
+import { inflateSync } from 'fflate';
 import { initSync } from '../../pkg/procrustes_wasm.js';
-import wasmDataUrl from '../../pkg/procrustes_wasm_bg.wasm?inline';
+import wasmDataUrl from '../../pkg/procrustes_wasm_bg.wasm.deflate?inline';
 
 let ready = false;
 
@@ -20,6 +22,6 @@ function decodeBase64(b64: string): Uint8Array {
 export function ensureWasm(): void {
   if (ready) return;
   const b64 = wasmDataUrl.slice(wasmDataUrl.indexOf(',') + 1);
-  initSync({ module: decodeBase64(b64) });
+  initSync({ module: inflateSync(decodeBase64(b64)) });
   ready = true;
 }
