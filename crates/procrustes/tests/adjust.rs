@@ -911,3 +911,58 @@ fn every_subset_of_held_parameters_is_solved_exactly() {
         }
     }
 }
+
+#[test]
+fn geocentric_offsets_keep_the_solution_and_its_precision() {
+    // The same station move 6 400 km from the origin, in both frames: t = T is then almost
+    // perfectly correlated with the rotation (1 − 10⁻¹²), but R, S, their cofactors and the
+    // redundancy numbers must not change.
+    let s = scene(9, &truth());
+    let mut rng = StdRng::seed_from_u64(11);
+    let (a, b) = noisy(&s, &mut rng);
+    let near = adjust(&a, &b, &options(&s, Locks::default(), Centre::Centroid)).unwrap();
+    let (oa, ob) = ([4.1e6, 0.9e6, 4.8e6], [4.2e6, 0.8e6, 4.7e6]);
+    let shift = |p: &[[f64; 3]], o: [f64; 3]| -> Vec<[f64; 3]> {
+        p.iter()
+            .map(|q| [q[0] + o[0], q[1] + o[1], q[2] + o[2]])
+            .collect()
+    };
+    let (fa, fb) = (shift(&a, oa), shift(&b, ob));
+    let far = adjust(&fa, &fb, &options(&s, Locks::default(), Centre::Origin)).unwrap();
+    println!(
+        "geocentric: {} iterations, |ΔR| {:.1e}, |ΔS| {:.1e}",
+        far.iterations,
+        (far.transform.rotation - near.transform.rotation).amax(),
+        (far.transform.scale - near.transform.scale).abs()
+    );
+    // The input itself is rounded to 2⁻³¹ m ≈ 5·10⁻¹⁰ m at 6 400 km, over a 10 m spread.
+    assert!((far.transform.rotation - near.transform.rotation).amax() < 1e-9);
+    assert!((far.transform.scale - near.transform.scale).abs() < 1e-9);
+    let mut worst = 0.0_f64;
+    for i in 3..7 {
+        for j in 3..7 {
+            let scale = (near.cofactor[i][i] * near.cofactor[j][j]).sqrt();
+            worst = worst.max((far.cofactor[i][j] - near.cofactor[i][j]).abs() / scale);
+        }
+    }
+    println!("geocentric: worst |ΔQ| of angles and scale / σσ = {worst:.1e}");
+    assert!(worst < 1e-8, "{worst}");
+    // The residual cofactors, and so every test statistic, are formed free of the lever.
+    for i in 0..9 {
+        for k in 0..3 {
+            let (f, n) = (far.redundancy_numbers[i][k], near.redundancy_numbers[i][k]);
+            assert!((f - n).abs() < 1e-8, "point {i}: {f} {n}");
+        }
+    }
+    let moved = far.transform.apply(fb[4]);
+    let e = [
+        moved[0] - fa[4][0],
+        moved[1] - fa[4][1],
+        moved[2] - fa[4][2],
+    ];
+    assert!(
+        max_rel(&e, &near.residuals[4]) < 1e-8,
+        "{e:?} {:?}",
+        near.residuals[4]
+    );
+}

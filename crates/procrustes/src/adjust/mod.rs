@@ -29,6 +29,13 @@
 //! from the normal equations (their rows and columns become the identity, their step is 0), so
 //! they keep their value exactly and the redundancy is `r = 3·n_fit − free`.
 //!
+//! The normal equations are formed for the parameters about the centroid of the points in the
+//! fit, `z = G·x` (the translation there, the same angles and scale), where they are well
+//! conditioned whatever the centre: with geocentric coordinates and the origin as centre, `t`
+//! and the angles are correlated to 1 − 10⁻¹², which would cost 4 digits of `Q_xx` if the
+//! equations were formed and inverted in `x`. With the translation free, `dx = G⁻¹·dz` and
+//! `Q_xx = G⁻¹·Q_zz·G⁻ᵀ`; with part of it held the held constraint is mapped into z instead.
+//!
 //! The start is closed form (see the `start` module): the Procrustes fit weighted by
 //! `3/tr(C_Aᵢ + C_Bᵢ)`, with held angles put in place after it, or a 2-D Procrustes start when
 //! εX and εY are held.
@@ -144,10 +151,11 @@ pub fn adjust(
     let mut converged = false;
     loop {
         let normals = accumulate(&p, &x)?;
-        let (step, q) = solve(&normals, &p.free)?;
+        let solved = solve(&normals, &p.free)?;
         if converged {
-            return Ok(finish(&p, &x, &q, iterations));
+            return Ok(finish(&p, &x, &solved, iterations));
         }
+        let step = solved.dx;
         let change = levers.change(&step);
         if iterations == options.max_iterations {
             return Err(Error::NotConverged { iterations, change });

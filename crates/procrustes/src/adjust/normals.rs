@@ -49,26 +49,29 @@ pub(crate) fn jacobian(adj: &Adjustment, b: &Vector3<f64>) -> Jac {
     point_jacobian(&adj.transform.rotation, &angles.rate_matrix(), p[6], &d)
 }
 
-/// The adjusted lever `d̂ = b̂ − c_B`, `b̂ = b − S·C_B·Rᵀ·λ`, `λ = Cᵢ⁻¹·eᵢ`: where the
-/// Gauss–Helmert model linearises, so that the step solves `∇Ω = 0` for the `Ω` that includes
-/// the dependence of the weights on S and R.
+/// The adjusted lever from the centroid, `b̂ − o_B` with `b̂ = b − S·C_B·Rᵀ·λ`,
+/// `λ = Cᵢ⁻¹·eᵢ`: where the Gauss–Helmert model linearises, so that the step solves `∇Ω = 0`
+/// for the `Ω` that includes the dependence of the weights on S and R.
 pub(crate) fn adjusted_lever(
     p: &Problem<'_>,
     pose: &Pose,
     i: usize,
     lambda: &Vector3<f64>,
 ) -> Vector3<f64> {
-    p.lever(i) - p.cov_b[i] * (pose.rotation.transpose() * lambda) * pose.scale
+    p.shifted_b(i) - p.cov_b[i] * (pose.rotation.transpose() * lambda) * pose.scale
 }
 
-/// The normal equations `N·dx = −g` at `x`, with `g = ½∇Ω`.
+/// The normal equations `N·dz = −g` at `x` for the parameters `z = (τ, ε, S)` about the
+/// centroid (see [`Pose::centre_map`]), with `g = ½∇Ω`.
 pub(crate) struct Normals {
     pub n: Mat7,
     pub g: Vec7,
+    pub pose: Pose,
 }
 
 /// Accumulates the normal equations over the points in the fit, one fixed-size 7×7 update per
-/// point.
+/// point. They are formed about the centroid, where they are well conditioned whatever the
+/// centre and the coordinates' offset.
 ///
 /// # Errors
 /// [`Error::SingularCovariance`] for a point in the fit whose `Cᵢ` is singular.
@@ -86,24 +89,67 @@ pub(crate) fn accumulate(p: &Problem<'_>, x: &Vec7) -> Result<Normals, Error> {
         n += jt * (m * j);
         g += jt * lambda;
     }
-    Ok(Normals { n, g })
+    Ok(Normals { n, g, pose })
 }
 
-/// Solves the normal equations with the held parameters removed: their rows and columns are
-/// replaced by the identity, so their step is 0 exactly. Returns the step and `Q_xx = N_ff⁻¹`
-/// (0 in held rows and columns).
+/// A solved step: `dx` of the API's parameters, their cofactor `Q_xx`, and the cofactor
+/// `Q_zz` of the parameters about the centroid, `Q_xx = H·Q_zz·Hᵀ`, `H = G⁻¹`.
+pub(crate) struct Step {
+    pub dx: Vec7,
+    pub q: Mat7,
+    pub q_centred: Mat7,
+}
+
+/// `G = [[I, A], [0, I]]`, `z = G·x` to first order, and its inverse `[[I, −A], [0, I]]`.
+fn maps(pose: &Pose) -> (Mat7, Mat7) {
+    let mut g = Mat7::identity();
+    g.fixed_view_mut::<3, 4>(0, 3).copy_from(&pose.centre_map);
+    let mut h = Mat7::identity();
+    h.fixed_view_mut::<3, 4>(0, 3)
+        .copy_from(&(-pose.centre_map));
+    (g, h)
+}
+
+/// Solves the normal equations with the held parameters removed.
+///
+/// With tx, ty, tz all free, holding (ε, S) in x is holding them in z, so the step is solved
+/// about the centroid and mapped, `dx = H·dz`, `Q_xx = H·Q_zz·Hᵀ`: accurate however far the
+/// centre is from the points. A held translation constrains z along `t = τ − A·(ε, S) + …`,
+/// so the normal equations are then mapped first, `Gᵀ·N·G`.
 ///
 /// # Errors
 /// [`Error::Numerical`] when the free parameters are not determined (a singular normal matrix).
-pub(crate) fn solve(
-    normals: &Normals,
-    free: &[bool; PARAMETER_COUNT],
-) -> Result<(Vec7, Mat7), Error> {
+pub(crate) fn solve(normals: &Normals, free: &[bool; PARAMETER_COUNT]) -> Result<Step, Error> {
+    let (g, h) = maps(&normals.pose);
+    if free[..3].iter().all(|&f| f) {
+        let (dz, q_centred) = solve_held(&normals.n, &normals.g, free)?;
+        let q = h * q_centred * h.transpose();
+        Ok(Step {
+            dx: h * dz,
+            q: (q + q.transpose()) * 0.5,
+            q_centred,
+        })
+    } else {
+        let gt = g.transpose();
+        let (dx, q) = solve_held(&(gt * normals.n * g), &(gt * normals.g), free)?;
+        let q_centred = g * q * gt;
+        Ok(Step {
+            dx,
+            q,
+            q_centred: (q_centred + q_centred.transpose()) * 0.5,
+        })
+    }
+}
+
+/// `N·dx = −g` with the rows and columns of held parameters replaced by the identity, so their
+/// step is 0 exactly; returns the step and `N_ff⁻¹` (0 in held rows and columns). The matrix is
+/// equilibrated to a unit diagonal before its Cholesky factorisation.
+fn solve_held(n: &Mat7, g: &Vec7, free: &[bool; PARAMETER_COUNT]) -> Result<(Vec7, Mat7), Error> {
     let singular = Error::Numerical {
         what: "the normal matrix of the adjustment is singular: the points do not fix the free parameters",
     };
-    let mut n = normals.n;
-    let mut g = normals.g;
+    let mut n = *n;
+    let mut g = *g;
     for k in (0..PARAMETER_COUNT).filter(|&k| !free[k]) {
         n.row_mut(k).fill(0.0);
         n.column_mut(k).fill(0.0);

@@ -1,9 +1,10 @@
 //! The data of one adjustment, checked and arranged for the iterations: covariances as
 //! matrices, the centres, and shift origins that keep the residuals accurate.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, SMatrix, Vector3};
 
 use super::covariance::checked;
+use super::normals::RAD_PER_DEG;
 use super::options::{AdjustOptions, Centre, PARAMETER_COUNT};
 use super::result::Vec7;
 use crate::error::check_finite;
@@ -36,6 +37,9 @@ pub(crate) struct Pose {
     pub scale: f64,
     /// `τ = S·R·(o_B − c_B) + c_A − o_A + t`, the translation between the shifted frames.
     pub shift: Vector3<f64>,
+    /// `A = ∂τ/∂(εX, εY, εZ, S)` (per degree): the parameters about the centroid are
+    /// `G·(t, ε, S)` with `G = [[I, A], [0, I]]`.
+    pub centre_map: SMatrix<f64, 3, 4>,
 }
 
 impl Problem<'_> {
@@ -49,14 +53,20 @@ impl Problem<'_> {
         let rotation = angles.to_matrix();
         let scale = x[6];
         let t = Vector3::new(x[0], x[1], x[2]);
-        let shift = (rotation * (self.origin_b - self.centre_b)) * scale
-            + (self.centre_a - self.origin_a)
-            + t;
+        let arm = rotation * (self.origin_b - self.centre_b);
+        let shift = arm * scale + (self.centre_a - self.origin_a) + t;
+        let rate = angles.rate_matrix();
+        let mut centre_map = SMatrix::<f64, 3, 4>::zeros();
+        for k in 0..3 {
+            centre_map.set_column(k, &rate.column(k).cross(&(arm * (scale * RAD_PER_DEG))));
+        }
+        centre_map.set_column(3, &arm);
         Pose {
             rotation,
-            rate: angles.rate_matrix(),
+            rate,
             scale,
             shift,
+            centre_map,
         }
     }
 
@@ -70,6 +80,12 @@ impl Problem<'_> {
     /// `bᵢ − c_B`, the lever of point `i`.
     pub fn lever(&self, i: usize) -> Vector3<f64> {
         Vector3::from(self.b[i]) - self.centre_b
+    }
+
+    /// `bᵢ − o_B`, the lever of point `i` from the centroid, where the normal equations are
+    /// formed.
+    pub fn shifted_b(&self, i: usize) -> Vector3<f64> {
+        Vector3::from(self.b[i]) - self.origin_b
     }
 
     /// `Cᵢ = C_Aᵢ + S²·R·C_Bᵢ·Rᵀ`.

@@ -3,7 +3,7 @@
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 use super::covariance::{checked, inverse};
-use super::normals::{adjusted_lever, jacobian, point_jacobian};
+use super::normals::{adjusted_lever, jacobian, point_jacobian, Step};
 use super::options::{Cov3, PARAMETER_COUNT};
 use super::problem::Problem;
 use crate::error::check_finite;
@@ -130,9 +130,11 @@ pub fn transform_point(
     (p, to_cov(&c))
 }
 
-/// The result at the converged parameters `x` with their cofactor `q`: one pass over every
-/// point for its residual, weight, residual cofactor and redundancy numbers.
-pub(crate) fn finish(p: &Problem<'_>, x: &Vec7, q: &Mat7, iterations: usize) -> Adjustment {
+/// The result at the converged parameters `x` with their cofactors: one pass over every point
+/// for its residual, weight, residual cofactor and redundancy numbers (`Jᵢ·Q_xx·Jᵢᵀ` formed
+/// about the centroid, as `Jᵢ·G·Q_zz·Gᵀ·Jᵢᵀ`, free of the centre's lever).
+pub(crate) fn finish(p: &Problem<'_>, x: &Vec7, step: &Step, iterations: usize) -> Adjustment {
+    let (q, qc) = (&step.q, &step.q_centred);
     let pose = p.pose(x);
     let (r, s) = (pose.rotation, pose.scale);
     let t = Vector3::new(x[0], x[1], x[2]);
@@ -154,13 +156,13 @@ pub(crate) fn finish(p: &Problem<'_>, x: &Vec7, q: &Mat7, iterations: usize) -> 
                 omega += e.dot(&lambda);
                 let d = adjusted_lever(p, &pose, i, &lambda);
                 let j = point_jacobian(&r, &pose.rate, s, &d);
-                let qe = c - j * q * j.transpose();
+                let qe = c - j * qc * j.transpose();
                 let qp = qe * m;
                 (qe, [qp[(0, 0)], qp[(1, 1)], qp[(2, 2)]])
             }
             _ => {
-                let j = point_jacobian(&r, &pose.rate, s, &p.lever(i));
-                (c + j * q * j.transpose(), [0.0; 3])
+                let j = point_jacobian(&r, &pose.rate, s, &p.shifted_b(i));
+                (c + j * qc * j.transpose(), [0.0; 3])
             }
         };
         residuals.push(e.into());
