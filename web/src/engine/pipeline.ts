@@ -118,7 +118,8 @@ function rowsOf(report: FitReport, rig: Rigorous | null, pairing: Pairing, unit:
     if (report.inFit[i] && (worst < 0 || d > report.distances[worst] * f)) worst = i;
     return {
       w: tests ? Math.max(...[0, 1, 2].map((k) => Math.abs(tests.w[3 * i + k]))) : NaN,
-      test: tests ? tests.t3[i] / tests.t3Critical : NaN,
+      // Each point against its own critical value: one with fewer controlled directions has fewer dof.
+      test: tests ? tests.t3[i] / tests.t3Criticals[i] : NaN,
       rejected: tests?.rejected[i] ?? false,
       mdb: tests ? tests.mdb3[i] * f : NaN,
       order: i,
@@ -196,7 +197,7 @@ function withSigma(moved: MovedPoint[], rig: Rigorous, lists: ParsedList[], stat
   for (const list of lists) {
     if (list.points.length === 0) continue;
     const all = list.points.map((_, i) => i);
-    const own = frameCovariances(state.frames[1].uncertainty, list, all, state.inputUnit);
+    const own = frameCovariances(state.frames[1].uncertainty, list, all, state.inputUnit, 'B');
     const cov = own.ok && own.value !== 'unknown' ? own.value : null;
     const out = transformWithCovariance(rig.report, coordinates(list, all), cov);
     all.forEach((i) => {

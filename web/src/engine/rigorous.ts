@@ -41,7 +41,7 @@ function position(text: string): Outcome<[number, number, number]> {
 
 /** The covariances of the chosen points of one frame: null when exact, 'unknown' when nothing is
  * said about them. */
-export function frameCovariances(u: FrameUncertainty, list: ParsedList, indices: number[], unit: LengthUnit): Outcome<Float64Array | null | 'unknown'> {
+export function frameCovariances(u: FrameUncertainty, list: ParsedList, indices: number[], unit: LengthUnit, frame: 'A' | 'B'): Outcome<Float64Array | null | 'unknown'> {
   const points = Float64Array.from(indices.flatMap((i) => list.points[i].xyz));
   switch (u.kind) {
     case 'exact':
@@ -63,7 +63,7 @@ export function frameCovariances(u: FrameUncertainty, list: ParsedList, indices:
       if (!h.ok) return h;
       if (!v.ok) return v;
       if (!p.ok) return p;
-      return attempt(() => instrumentCovariances(points, { distanceA: a.value * um, distanceB: b.value * 1e-6, angleH: h.value * angle, angleV: v.value * angle, position: p.value }));
+      return attempt(() => instrumentCovariances(points, { distanceA: a.value * um, distanceB: b.value * 1e-6, angleH: h.value * angle, angleV: v.value * angle, position: p.value, frame }));
     }
     case 'none':
       if (!list.hasSigma) return { ok: true, value: 'unknown' };
@@ -120,7 +120,7 @@ export function rigorous({ a, b, pairing, model, inFit, state }: RigorousInput):
   const indices = [pairing.pairs.map((p) => p.a), pairing.pairs.map((p) => p.b)];
   const covs: (Float64Array | null | 'unknown')[] = [];
   for (let i = 0; i < 2; i++) {
-    const c = frameCovariances(state.frames[i].uncertainty, lists[i], indices[i], state.inputUnit);
+    const c = frameCovariances(state.frames[i].uncertainty, lists[i], indices[i], state.inputUnit, i === 0 ? 'A' : 'B');
     if (!c.ok) return { ok: false, error: { ...c.error, details: { ...c.error.details, frame: 'AB'[i] } } };
     covs.push(c.value);
   }
