@@ -83,9 +83,18 @@ describe('CSV exports neutralise formula IDs', () => {
 describe('residualCsv on the example', () => {
   it('writes the header and one row per common point, in the residual unit', () => {
     const csv = residualCsv(solved.rows, 'um', 3).trim().split('\n');
-    expect(csv[0]).toBe('id,in_fit,dx_um,dy_um,dz_um,d_um,loo_d_um');
+    expect(csv[0]).toBe('id,in_fit,dx_um,dy_um,dz_um,d_um,loo_d_um,w_max,t3_ratio,rejected,mdb_um');
     expect(csv).toHaveLength(10);
     expect(csv[8].startsWith('8,1,')).toBe(true);
+    // The unit-weight adjustment's tests fill the last four cells of every row.
+    for (const line of csv.slice(1)) {
+      const cells = line.split(',');
+      expect(cells).toHaveLength(11);
+      expect(Number(cells[7])).toBeGreaterThanOrEqual(0);
+      expect(Number(cells[8])).toBeGreaterThan(0);
+      expect(['0', '1']).toContain(cells[9]);
+      expect(Number(cells[10])).toBeGreaterThan(0);
+    }
     // Point 8's dy: the paper's 42.5 µm maximum.
     expect(Math.abs(Number(csv[8].split(',')[3]))).toBeCloseTo(42.5, 1);
   });
@@ -109,7 +118,7 @@ describe('resultJson', () => {
 
   it('parses as JSON, with the documented fields', () => {
     expect(doc.schema).toBe('procrustes-result');
-    expect(doc.version).toBe(1);
+    expect(doc.version).toBe(2);
     expect(doc.tool).toEqual({ name: 't', version: '1' });
     expect(doc.input_hash).toBe('abc');
     expect(doc.direction).toBe('B -> A');
@@ -123,6 +132,14 @@ describe('resultJson', () => {
     expect(doc.covariance).toHaveLength(7);
     expect(doc.covariance[0]).toHaveLength(7);
     expect(doc.unmatched).toEqual({ a: [], b: [] });
+    // Without σ or locks the adjustment only tests: it is there, but not the result shown.
+    expect(doc.adjustment.primary).toBe(false);
+    expect(doc.adjustment.sigma0_known).toBe(false);
+    expect(doc.adjustment.parameters).toHaveLength(7);
+    expect(doc.residuals[0].w).toHaveLength(3);
+    expect(doc.residuals[0].mdb).toHaveLength(3);
+    expect(typeof doc.residuals[0].rejected).toBe('boolean');
+    expect(doc.verdict).toBeNull(); // none passed to resultJson
   });
 
   it('writes numbers with 17 significant digits, so they read back exactly', () => {

@@ -14,7 +14,8 @@ import libEn from '../src/lib/catalogue/en.json';
 import libZh from '../src/lib/catalogue/zh.json';
 import { ProcrustesError } from '../src/lib/errors';
 import { fieldError, parseNumber } from '../src/lib/number';
-import { MODEL_KINDS, SCALE_UNITS, SORT_COLUMNS } from '../src/state/state';
+import { RULES } from '../src/engine/verdict';
+import { ANGLE_UNITS, CENTRE_KINDS, MODEL_KINDS, SCALE_UNITS, SORT_COLUMNS, UNCERTAINTY_KINDS } from '../src/state/state';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 const catalogues = { en: en as Record<string, string>, zh: zh as Record<string, string> };
@@ -297,6 +298,12 @@ describe('every catalogue key is used', () => {
     'options.scale.': SCALE_UNITS,
     'options.model.': MODEL_KINDS,
     'compare.': FIGURES,
+    // `verdict.${code}.pass|fail`, per rule of the verdict.
+    'verdict.': RULES.flatMap((r) => [`${r}.pass`, `${r}.fail`]),
+    'unc.kind.': UNCERTAINTY_KINDS,
+    // µrad is written as `urad` in the key.
+    'unc.angle.': ANGLE_UNITS.map((u) => (u === 'µrad' ? 'urad' : u)),
+    'adj.centre.': CENTRE_KINDS,
   };
 
   it('every computed key prefix in web/src is known to this test', () => {

@@ -85,7 +85,7 @@ describe('validateState refuses, naming the field', () => {
     ['a tolerance number (v1 shape in v2)', { tolerance: 12 }, 'state_field', { field: 'tolerance', expected: 'an object' }],
     ['an unknown model', { model: 'affine' }, 'state_field', { field: 'model', expected: 'similarity, rigid, fixed_scale' }],
     ['a fixed scale number', { fixedScale: 8.5 }, 'state_field', { field: 'fixedScale', expected: 'text' }],
-    ['an unknown sort column', { sort: { column: 'name', descending: false } }, 'state_field', { field: 'sort.column', expected: 'order, id, dx, dy, dz, d, loo' }],
+    ['an unknown sort column', { sort: { column: 'name', descending: false } }, 'state_field', { field: 'sort.column', expected: 'order, id, dx, dy, dz, d, loo, w, test, mdb' }],
     ['descending as text', { sort: { column: 'd', descending: 'yes' } }, 'state_field', { field: 'sort.descending', expected: 'true or false' }],
     ['an excluded ID that is a number', { excluded: ['1', 2] }, 'state_field', { field: 'excluded[1]', expected: 'text' }],
     ['an external without text', { externals: [{ name: 'x', text: null }] }, 'state_field', { field: 'externals[0].text', expected: 'text' }],
