@@ -65,7 +65,8 @@ function render(c: Ctx, i: number): HTMLElement {
         select(c, i, t('unc.angleUnit'), 'angleUnit', ANGLE_UNITS, (v) => t(`unc.angle.${v === 'µrad' ? 'urad' : v}` as MessageKey)),
         field(c, i, t('unc.position', { unit: t(`units.${unitSlug(c.state.inputUnit)}`) }), 'position', 'text'),
       ),
-      h('button', { attrs: { type: 'button', 'data-focus': `unc-example-${i}` }, on: { click: () => c.act.frame(i, { uncertainty: { ...c.state.frames[i].uncertainty, ...TRACKER_EXAMPLE } }) } }, t('unc.example')),
+      // Replaces the fields' texts, so the panel is redrawn with them (an edit would not be).
+      h('button', { attrs: { type: 'button', 'data-testid': `unc-example-${frameLetter(i).toLowerCase()}`, 'data-focus': `unc-example-${i}` }, on: { click: () => c.act.replace({ ...c.state, frames: c.state.frames.map((f, k) => (k === i ? { ...f, uncertainty: { ...f.uncertainty, ...TRACKER_EXAMPLE } } : f)) }) } }, t('unc.example')),
     );
   }
   body.push(
