@@ -172,6 +172,11 @@ impl AdjustResult {
     pub fn cofactor(&self) -> Vec<f64> {
         self.0.cofactor.as_flattened().to_vec()
     }
+    /// `Q_zz`, the cofactor of the parameters about the centroid of the points in the fit.
+    #[wasm_bindgen(getter, js_name = centroidCofactor)]
+    pub fn centroid_cofactor(&self) -> Vec<f64> {
+        self.0.centroid_cofactor.as_flattened().to_vec()
+    }
     /// The correlation matrix, 7×7 row by row.
     #[wasm_bindgen(getter)]
     pub fn correlation(&self) -> Vec<f64> {

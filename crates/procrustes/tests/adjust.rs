@@ -947,6 +947,11 @@ fn geocentric_offsets_keep_the_solution_and_its_precision() {
     }
     println!("geocentric: worst |ΔQ| of angles and scale / σσ = {worst:.1e}");
     assert!(worst < 1e-8, "{worst}");
+    // A new point carried into A has the same covariance.
+    let cov = iso(1e-5);
+    let (_, cf) = transform_point(&far, shift(&[[2.0, 1.0, 0.5]], ob)[0], &cov, 1.0);
+    let (_, cn) = transform_point(&near, [2.0, 1.0, 0.5], &cov, 1.0);
+    assert!((m3(&cf) - m3(&cn)).amax() < 1e-8 * m3(&cn).amax());
     // The residual cofactors, and so every test statistic, are formed free of the lever.
     for i in 0..9 {
         for k in 0..3 {

@@ -37,7 +37,8 @@ pub(crate) fn point_jacobian(
     j
 }
 
-/// `∂(S·R·(b − c_B) + c_A + t)/∂x` of a point `b`, in the API's units.
+/// `∂(S·R·(b − o_B) + o_A + z_t)/∂z` of a point `b` for the parameters about the centroid,
+/// whose cofactor is [`Adjustment::centroid_cofactor`].
 pub(crate) fn jacobian(adj: &Adjustment, b: &Vector3<f64>) -> Jac {
     let p = &adj.parameters;
     let angles = CardanAngles {
@@ -45,7 +46,7 @@ pub(crate) fn jacobian(adj: &Adjustment, b: &Vector3<f64>) -> Jac {
         y: p[4],
         z: p[5],
     };
-    let d = b - Vector3::from(adj.centre_b);
+    let d = b - Vector3::from(adj.centroid_b);
     point_jacobian(&adj.transform.rotation, &angles.rate_matrix(), p[6], &d)
 }
 

@@ -25,6 +25,15 @@ pub struct Adjustment {
     pub centre_a: [f64; 3],
     /// The centre `c_B` of the translation parameters.
     pub centre_b: [f64; 3],
+    /// The centroid `o_B` of the points in the fit in B.
+    pub centroid_b: [f64; 3],
+    /// `Q_zz`, the cofactor of the parameters taken about the centroids of the points in the
+    /// fit (`c_B = o_B`, `c_A = o_A`); the same as `cofactor` with [`Centre::Centroid`]. The
+    /// propagation to points uses it: it keeps its digits however far the centre is from the
+    /// points.
+    ///
+    /// [`Centre::Centroid`]: super::Centre::Centroid
+    pub centroid_cofactor: [[f64; PARAMETER_COUNT]; PARAMETER_COUNT],
     /// Gauss–Helmert steps taken.
     pub iterations: usize,
     /// `r = 3·n_fit − free`.
@@ -114,6 +123,9 @@ pub fn transform_points(
 /// Carries a point measured in B into A with its covariance
 /// `Jx·(s0²·Q_xx)·Jxᵀ + S²·R·C_b·Rᵀ`; pass `variance_factor` = s0² (1 when the σ are known a
 /// priori, σ̂0² when estimated).
+///
+/// `Jx·Q_xx·Jxᵀ` does not depend on the centre; it is formed about the centroid
+/// ([`Adjustment::centroid_cofactor`]), where it keeps its digits.
 pub fn transform_point(
     adj: &Adjustment,
     b: [f64; 3],
@@ -125,7 +137,7 @@ pub fn transform_point(
     let sr = t.rotation * t.scale;
     let cb = sr * from_cov(cov_b) * sr.transpose();
     let j = jacobian(adj, &Vector3::from(b));
-    let q = Mat7::from_fn(|i, k| adj.cofactor[i][k]);
+    let q = Mat7::from_fn(|i, k| adj.centroid_cofactor[i][k]);
     let c = j * q * j.transpose() * variance_factor + cb;
     (p, to_cov(&c))
 }
@@ -179,6 +191,8 @@ pub(crate) fn finish(p: &Problem<'_>, x: &Vec7, step: &Step, iterations: usize) 
         cofactor: core::array::from_fn(|i| core::array::from_fn(|j| q[(i, j)])),
         centre_a: p.centre_a.into(),
         centre_b: p.centre_b.into(),
+        centroid_b: p.origin_b.into(),
+        centroid_cofactor: core::array::from_fn(|i| core::array::from_fn(|j| qc[(i, j)])),
         iterations,
         redundancy: 3 * p.used - free_count,
         omega,
