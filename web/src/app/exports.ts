@@ -119,6 +119,7 @@ function pointTestJson(rig: Rigorous | null, i: number): Record<string, Json> {
   const three = (v: Float64Array) => [nan(v[3 * i]), nan(v[3 * i + 1]), nan(v[3 * i + 2])];
   return {
     w: three(a.tests.w),
+    standardized: three(a.tests.standardized),
     t3: nan(a.tests.t3[i]),
     rejected: a.tests.rejected[i],
     mdb: three(a.tests.mdb),
