@@ -181,7 +181,19 @@ export function resultJson(state: AppState, solved: Solved, pairing: Pairing, me
  * code units in two 32-bit lanes with different primes, 12 hex digits. Cheap enough for every
  * redraw of large lists. */
 export function inputHash(state: AppState): string {
-  const text = JSON.stringify([state.frames.map((f) => f.text), state.inputUnit, state.model, state.fixedScale, state.fixedScaleUnit, [...state.excluded].sort()]);
+  // Everything the result shown depends on: the lists, their uncertainties, the model, the held
+  // parameters and their centre, the test levels and the exclusions.
+  const text = JSON.stringify([
+    state.frames.map((f) => [f.text, f.uncertainty]),
+    state.inputUnit,
+    state.model,
+    state.fixedScale,
+    state.fixedScaleUnit,
+    [...state.excluded].sort(),
+    state.locks,
+    state.centre,
+    state.statistics,
+  ]);
   let h1 = 0x811c9dc5;
   let h2 = 0x050c5d1f;
   for (let i = 0; i < text.length; i++) {

@@ -85,7 +85,7 @@ export interface AppState {
   centre: { kind: CentreKind; point: string };
   /** Test levels in percent, and iterative data snooping. */
   statistics: { alpha: string; alpha0: string; beta: string; snooping: boolean };
-  /** Pass/fail rules besides the tolerance on |d|: M in the tolerance's unit, and the largest
+  /** Pass/fail rules besides the tolerance on |d|: M in the residual unit, and the largest
    * scale-bar error over its stated uncertainty. Empty is no rule. */
   verdict: { meanError: string; barRatio: string };
 }
