@@ -11,12 +11,13 @@ let browser;
 before(async () => { browser = await launch(); });
 after(() => browser?.close());
 
-/** The residual table as shown: id → [dx, dy, dz, |d|] in µm. */
+/** The residual table as shown: id → [dx, dy, dz, |d|, loo |d|, max |w|, T / T crit, MDB] (lengths in µm). */
 async function shownResiduals(page) {
   const out = new Map();
   for (const row of await page.getByTestId('residual-row').all()) {
     const [, id, ...rest] = await row.locator('[data-raw]').allInnerTexts();
-    out.set(id, rest.slice(0, 4).map(Number));
+    // dx, dy, dz, |d|, leave-one-out |d|, max |w|, T / T crit, MDB.
+    out.set(id, rest.slice(0, 8).map(Number));
   }
   return out;
 }
@@ -76,7 +77,8 @@ test('h. JSON and CSV exports carry the fit and the nine residuals', async (t) =
   assert.match(json.download.suggestedFilename(), /^result-.*\.json$/);
   const r = JSON.parse(json.text);
   assert.equal(r.schema, 'procrustes-result');
-  assert.equal(r.version, 1);
+  assert.equal(r.version, 2);
+  assert.equal(r.adjustment?.parameters?.length, 7, 'result JSON v2 carries the adjustment');
   assert.ok(Math.abs(r.scale - EXPECTED.scale) <= 1e-12, `scale ${r.scale}`);
   assert.equal(r.rotation.length, 3);
   r.rotation.forEach((row) => assert.ok(row.length === 3 && row.every(Number.isFinite), `rotation row ${row}`));
@@ -92,14 +94,19 @@ test('h. JSON and CSV exports carry the fit and the nine residuals', async (t) =
   const csv = await download(page, 'export-csv');
   assert.match(csv.download.suggestedFilename(), /^residuals-.*\.csv$/);
   const [head, ...rows] = csv.text.trimEnd().split('\n');
-  assert.equal(head, 'id,in_fit,dx_um,dy_um,dz_um,d_um,loo_d_um');
+  assert.equal(head, 'id,in_fit,dx_um,dy_um,dz_um,d_um,loo_d_um,w_max,t3_ratio,rejected,mdb_um');
   assert.equal(rows.length, 9);
   for (const line of rows) {
-    const [id, inFit, ...values] = line.split(',');
+    const [id, inFit, dx, dy, dz, d, loo, w, ratio, rejected, mdb] = line.split(',');
     assert.equal(inFit, '1');
     const expected = shown.get(id);
     assert.ok(expected, `CSV row for unknown point ${id}`);
-    values.slice(0, 4).forEach((v, k) => assert.ok(Math.abs(Number(v) - expected[k]) <= 0.05 + 1e-9, `point ${id}, column ${k + 2}: ${v} vs ${expected[k]}`));
+    [dx, dy, dz, d, loo].forEach((v, k) => assert.ok(Math.abs(Number(v) - expected[k]) <= 0.05 + 1e-9, `point ${id}, column ${k + 3}: ${v} vs ${expected[k]}`));
+    // The table shows max |w| to 2 decimals, T / T crit to 2, MDB to 1 (µm).
+    assert.ok(Math.abs(Math.abs(Number(w)) - Math.abs(expected[5])) <= 0.005 + 1e-9, `point ${id}: w_max ${w} vs ${expected[5]}`);
+    assert.ok(Math.abs(Number(ratio) - expected[6]) <= 0.005 + 1e-9, `point ${id}: t3_ratio ${ratio} vs ${expected[6]}`);
+    assert.ok(Math.abs(Number(mdb) - expected[7]) <= 0.05 + 1e-9, `point ${id}: mdb ${mdb} vs ${expected[7]}`);
+    assert.match(rejected, /^[01]$/, `point ${id}: rejected ${rejected}`);
   }
 });
 
