@@ -971,3 +971,39 @@ fn geocentric_offsets_keep_the_solution_and_its_precision() {
         near.residuals[4]
     );
 }
+
+#[test]
+fn a_frame_turned_90_degrees_about_y_converges() {
+    // At εY = 90° the Cardan angles are at gimbal lock: the steps turn R about A's axes instead,
+    // so the iterations converge and R keeps its digits.
+    let t = Similarity::new(
+        1.0,
+        CardanAngles {
+            x: 10.0,
+            y: 90.0,
+            z: 20.0,
+        }
+        .to_matrix(),
+        [1.0, 2.0, 3.0],
+    );
+    let s = scene(8, &t);
+    let mut rng = StdRng::seed_from_u64(12);
+    let (a, b) = noisy(&s, &mut rng);
+    let cov = vec![iso(2e-5); 8];
+    let f = fit(&a, &s.b, &FitOptions::default()).unwrap();
+    let adj = adjust(
+        &a,
+        &s.b,
+        &AdjustOptions {
+            cov_a: Some(&cov),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!((adj.transform.rotation - f.transform.rotation).amax() < 1e-12);
+    assert!(adj.iterations <= 2, "{}", adj.iterations);
+    let both = adjust(&a, &b, &options(&s, Locks::default(), Centre::Centroid)).unwrap();
+    assert!(both.iterations <= 4, "{}", both.iterations);
+    assert!((both.transform.rotation - t.rotation).amax() < 1e-4);
+    assert!(both.cofactor[4][4].is_finite() && both.cofactor[4][4] > 0.0);
+}

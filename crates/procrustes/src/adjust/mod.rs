@@ -29,6 +29,12 @@
 //! from the normal equations (their rows and columns become the identity, their step is 0), so
 //! they keep their value exactly and the redundancy is `r = 3·n_fit − free`.
 //!
+//! With all three angles free, the angle part of a step is a small rotation ω about A's axes,
+//! `R ← exp([ω]×)·R`, and the Cardan angles are read from R; their cofactor is
+//! `E⁻¹·Q_ωω·E⁻ᵀ` at the solution. So the iterations are the same at any orientation, gimbal
+//! lock included (only the angles' cofactor is undefined exactly there, an
+//! [`Error::Numerical`]). With an angle held the steps are in the Cardan angles themselves.
+//!
 //! The normal equations are formed for the parameters about the centroid of the points in the
 //! fit, `z = G·x` (the translation there, the same angles and scale), where they are well
 //! conditioned whatever the centre: with geocentric coordinates and the origin as centre, `t`
@@ -145,24 +151,24 @@ pub fn adjust(
     options: &AdjustOptions<'_>,
 ) -> Result<Adjustment, Error> {
     let p = problem(a, b, options)?;
-    let mut x = start::start(&p, &options.locks)?;
-    let levers = Levers::new(&p, x[6]);
+    let mut state = start::start(&p, &options.locks)?;
+    let levers = Levers::new(&p, state.x[6]);
     let mut iterations = 0;
     let mut converged = false;
     loop {
-        let normals = accumulate(&p, &x)?;
+        let normals = accumulate(&p, &state)?;
         let solved = solve(&normals, &p.free)?;
         if converged {
-            return Ok(finish(&p, &x, &solved, iterations));
+            return finish(&p, &state, &solved, iterations);
         }
         let step = solved.dx;
         let change = levers.change(&step);
         if iterations == options.max_iterations {
             return Err(Error::NotConverged { iterations, change });
         }
-        x += step;
+        state = p.advance(&state, &step);
         iterations += 1;
-        if !(MIN_SCALE..=MAX_SCALE).contains(&x[6]) {
+        if !(MIN_SCALE..=MAX_SCALE).contains(&state.x[6]) {
             // Diverging: the data do not fit a similarity from this start.
             return Err(Error::NotConverged { iterations, change });
         }

@@ -4,7 +4,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::covariance::inverse;
 use super::options::PARAMETER_COUNT;
-use super::problem::{Pose, Problem};
+use super::problem::{Pose, Problem, State};
 use super::result::{Adjustment, Jac, Mat7, Vec7};
 use crate::rotation::CardanAngles;
 use crate::Error;
@@ -76,8 +76,8 @@ pub(crate) struct Normals {
 ///
 /// # Errors
 /// [`Error::SingularCovariance`] for a point in the fit whose `Cᵢ` is singular.
-pub(crate) fn accumulate(p: &Problem<'_>, x: &Vec7) -> Result<Normals, Error> {
-    let pose = p.pose(x);
+pub(crate) fn accumulate(p: &Problem<'_>, state: &State) -> Result<Normals, Error> {
+    let pose = p.pose(state);
     let mut n = Mat7::zeros();
     let mut g = Vec7::zeros();
     for i in p.fitted() {

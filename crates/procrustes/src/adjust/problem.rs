@@ -1,7 +1,7 @@
 //! The data of one adjustment, checked and arranged for the iterations: covariances as
 //! matrices, the centres, and shift origins that keep the residuals accurate.
 
-use nalgebra::{Matrix3, SMatrix, Vector3};
+use nalgebra::{Matrix3, Rotation3, SMatrix, Vector3};
 
 use super::covariance::checked;
 use super::normals::RAD_PER_DEG;
@@ -20,6 +20,9 @@ pub(crate) struct Problem<'p> {
     pub in_fit: Vec<bool>,
     pub used: usize,
     pub free: [bool; PARAMETER_COUNT],
+    /// All three angles free: the steps are small rotations ω about A's axes (degrees),
+    /// `R ← exp([ω]×)·R`, which stay well defined at gimbal lock, and the angles follow from R.
+    pub spin: bool,
     pub centre_a: Vector3<f64>,
     pub centre_b: Vector3<f64>,
     /// Centroids of the points in the fit: residuals are formed as
@@ -29,10 +32,29 @@ pub(crate) struct Problem<'p> {
     pub origin_b: Vector3<f64>,
 }
 
-/// The transform at a parameter vector (tx, ty, tz, εX, εY, εZ in degrees, S).
+/// The parameters (tx, ty, tz, εX, εY, εZ in degrees, S) and R, which is `Rx·Ry·Rz` of the
+/// angles, or with [`Problem::spin`] the product of the steps' rotations (the angles then only
+/// report it).
+#[derive(Clone, Debug)]
+pub(crate) struct State {
+    pub x: Vec7,
+    pub rotation: Matrix3<f64>,
+}
+
+/// The Cardan angles of a parameter vector.
+pub(crate) fn cardan(x: &Vec7) -> CardanAngles {
+    CardanAngles {
+        x: x[3],
+        y: x[4],
+        z: x[5],
+    }
+}
+
+/// The transform at a state.
 pub(crate) struct Pose {
     pub rotation: Matrix3<f64>,
-    /// `E`, with `dR = [E·dε]×·R` for dε in radians.
+    /// `E`, with `dR = [E·dε]×·R` for dε in radians; the identity when the steps are
+    /// rotations about A's axes ([`Problem::spin`]).
     pub rate: Matrix3<f64>,
     pub scale: f64,
     /// `τ = S·R·(o_B − c_B) + c_A − o_A + t`, the translation between the shifted frames.
@@ -43,19 +65,19 @@ pub(crate) struct Pose {
 }
 
 impl Problem<'_> {
-    /// The transform of the parameters `x`.
-    pub fn pose(&self, x: &Vec7) -> Pose {
-        let angles = CardanAngles {
-            x: x[3],
-            y: x[4],
-            z: x[5],
-        };
-        let rotation = angles.to_matrix();
+    /// The transform of the state.
+    pub fn pose(&self, state: &State) -> Pose {
+        let x = &state.x;
+        let rotation = state.rotation;
         let scale = x[6];
         let t = Vector3::new(x[0], x[1], x[2]);
         let arm = rotation * (self.origin_b - self.centre_b);
         let shift = arm * scale + (self.centre_a - self.origin_a) + t;
-        let rate = angles.rate_matrix();
+        let rate = if self.spin {
+            Matrix3::identity()
+        } else {
+            cardan(x).rate_matrix()
+        };
         let mut centre_map = SMatrix::<f64, 3, 4>::zeros();
         for k in 0..3 {
             centre_map.set_column(k, &rate.column(k).cross(&(arm * (scale * RAD_PER_DEG))));
@@ -68,6 +90,25 @@ impl Problem<'_> {
             shift,
             centre_map,
         }
+    }
+
+    /// The state after the step `dx`: added, except that with [`Problem::spin`] its angle part
+    /// turns R, `R ← exp([ω]×)·R`, and the angles are read from R (only for the report: near
+    /// gimbal lock reading them loses digits that R keeps).
+    pub fn advance(&self, state: &State, dx: &Vec7) -> State {
+        let mut x = state.x + dx;
+        let rotation = if self.spin {
+            let omega = Vector3::new(dx[3], dx[4], dx[5]) * RAD_PER_DEG;
+            let r = Rotation3::new(omega).into_inner() * state.rotation;
+            let e = CardanAngles::from_matrix(&r);
+            x[3] = e.x;
+            x[4] = e.y;
+            x[5] = e.z;
+            r
+        } else {
+            cardan(&x).to_matrix()
+        };
+        State { x, rotation }
     }
 
     /// `eᵢ = S·R·bᵢ + T − aᵢ`.
@@ -175,6 +216,7 @@ pub(crate) fn problem<'p>(
         in_fit,
         used,
         free,
+        spin: free[3..6].iter().all(|&f| f),
         centre_a,
         centre_b,
         origin_a,

@@ -5,7 +5,7 @@ use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use super::covariance::{checked, inverse};
 use super::normals::{adjusted_lever, jacobian, point_jacobian, Step};
 use super::options::{Cov3, PARAMETER_COUNT};
-use super::problem::Problem;
+use super::problem::{cardan, Problem, State};
 use crate::error::check_finite;
 use crate::{Error, Frame, Similarity};
 
@@ -145,9 +145,24 @@ pub fn transform_point(
 /// The result at the converged parameters `x` with their cofactors: one pass over every point
 /// for its residual, weight, residual cofactor and redundancy numbers (`Jᵢ·Q_xx·Jᵢᵀ` formed
 /// about the centroid, as `Jᵢ·G·Q_zz·Gᵀ·Jᵢᵀ`, free of the centre's lever).
-pub(crate) fn finish(p: &Problem<'_>, x: &Vec7, step: &Step, iterations: usize) -> Adjustment {
-    let (q, qc) = (&step.q, &step.q_centred);
-    let pose = p.pose(x);
+///
+/// # Errors
+/// [`Error::Numerical`] at gimbal lock (εY = ±90°) when the angles were free: their cofactor
+/// is undefined there.
+pub(crate) fn finish(
+    p: &Problem<'_>,
+    state: &State,
+    step: &Step,
+    iterations: usize,
+) -> Result<Adjustment, Error> {
+    let x = &state.x;
+    let qc = &step.q_centred;
+    let (q_out, qc_out) = if p.spin {
+        cardan_cofactors(x, &step.q, qc)?
+    } else {
+        (step.q, *qc)
+    };
+    let pose = p.pose(state);
     let (r, s) = (pose.rotation, pose.scale);
     let t = Vector3::new(x[0], x[1], x[2]);
     let translation = p.centre_a + t - (r * p.centre_b) * s;
@@ -184,15 +199,15 @@ pub(crate) fn finish(p: &Problem<'_>, x: &Vec7, step: &Step, iterations: usize) 
     }
     let free = p.free;
     let free_count = free.iter().filter(|&&f| f).count();
-    Adjustment {
+    Ok(Adjustment {
         transform: Similarity::new(s, r, translation.into()),
         parameters: core::array::from_fn(|k| x[k]),
         free,
-        cofactor: core::array::from_fn(|i| core::array::from_fn(|j| q[(i, j)])),
+        cofactor: core::array::from_fn(|i| core::array::from_fn(|j| q_out[(i, j)])),
         centre_a: p.centre_a.into(),
         centre_b: p.centre_b.into(),
         centroid_b: p.origin_b.into(),
-        centroid_cofactor: core::array::from_fn(|i| core::array::from_fn(|j| qc[(i, j)])),
+        centroid_cofactor: core::array::from_fn(|i| core::array::from_fn(|j| qc_out[(i, j)])),
         iterations,
         redundancy: 3 * p.used - free_count,
         omega,
@@ -201,5 +216,25 @@ pub(crate) fn finish(p: &Problem<'_>, x: &Vec7, step: &Step, iterations: usize) 
         residual_cofactors,
         redundancy_numbers,
         in_fit: p.in_fit.clone(),
-    }
+    })
+}
+
+/// Cofactors of small rotations ω about A's axes turned into the Cardan angles',
+/// `dε = E⁻¹·dω`.
+fn cardan_cofactors(x: &Vec7, q: &Mat7, qc: &Mat7) -> Result<(Mat7, Mat7), Error> {
+    let angles = cardan(x);
+    let inverse = (!angles.is_gimbal_locked())
+        .then(|| angles.rate_matrix().try_inverse())
+        .flatten()
+        .ok_or(Error::Numerical {
+            what:
+                "the Cardan angles are at gimbal lock (εY = ±90°), so their cofactor is undefined",
+        })?;
+    let mut k = Mat7::identity();
+    k.fixed_view_mut::<3, 3>(3, 3).copy_from(&inverse);
+    let turn = |m: &Mat7| {
+        let t = k * m * k.transpose();
+        (t + t.transpose()) * 0.5
+    };
+    Ok((turn(q), turn(qc)))
 }

@@ -13,7 +13,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::options::{Locks, PARAMETER_COUNT};
-use super::problem::Problem;
+use super::problem::{Problem, State};
 use super::result::Vec7;
 use crate::rotation::CardanAngles;
 use crate::{fit, Error, FitOptions, Model};
@@ -22,7 +22,7 @@ use crate::{fit, Error, FitOptions, Model};
 ///
 /// # Errors
 /// Whatever the closed-form fit returns when it is needed.
-pub(crate) fn start(p: &Problem<'_>, locks: &Locks) -> Result<Vec7, Error> {
+pub(crate) fn start(p: &Problem<'_>, locks: &Locks) -> Result<State, Error> {
     let n = p.a.len();
     let weights: Vec<f64> = (0..n)
         .map(|i| {
@@ -36,7 +36,7 @@ pub(crate) fn start(p: &Problem<'_>, locks: &Locks) -> Result<Vec7, Error> {
         .collect();
     let held = |k: usize| locks.0[k];
     let mut x = Vec7::zeros();
-    let angles = match (held(3), held(4), held(5)) {
+    let (angles, r) = match (held(3), held(4), held(5)) {
         (Some(ex), Some(ey), ez) => {
             let tilt = CardanAngles {
                 x: ex,
@@ -45,7 +45,8 @@ pub(crate) fn start(p: &Problem<'_>, locks: &Locks) -> Result<Vec7, Error> {
             }
             .to_matrix();
             let z = ez.unwrap_or_else(|| levelled_angle(p, &weights, &tilt));
-            CardanAngles { x: ex, y: ey, z }
+            let angles = CardanAngles { x: ex, y: ey, z };
+            (angles, angles.to_matrix())
         }
         _ => {
             let model = held(6).map_or(Model::Similarity, Model::FixedScale);
@@ -54,15 +55,20 @@ pub(crate) fn start(p: &Problem<'_>, locks: &Locks) -> Result<Vec7, Error> {
                 weights: Some(&weights),
                 diagnostics_limit: 0,
             };
-            let e = fit(p.a, p.b, &options)?.transform.cardan_angles();
-            CardanAngles {
-                x: held(3).unwrap_or(e.x),
-                y: held(4).unwrap_or(e.y),
-                z: held(5).unwrap_or(e.z),
+            let r = fit(p.a, p.b, &options)?.transform.rotation;
+            let e = CardanAngles::from_matrix(&r);
+            if p.spin {
+                (e, r) // R as fitted, not rebuilt from angles that lose digits near gimbal lock
+            } else {
+                let angles = CardanAngles {
+                    x: held(3).unwrap_or(e.x),
+                    y: held(4).unwrap_or(e.y),
+                    z: held(5).unwrap_or(e.z),
+                };
+                (angles, angles.to_matrix())
             }
         }
     };
-    let r = angles.to_matrix();
     let (wa, wb) = weighted_means(p, &weights);
     let s = held(6).unwrap_or_else(|| pooled_scale(p, &weights, &r, &wa, &wb));
     let t = wa - p.centre_a - (r * (wb - p.centre_b)) * s;
@@ -76,7 +82,7 @@ pub(crate) fn start(p: &Problem<'_>, locks: &Locks) -> Result<Vec7, Error> {
             x[k] = v;
         }
     }
-    Ok(x)
+    Ok(State { x, rotation: r })
 }
 
 /// Weighted centroids of the points in the fit.
