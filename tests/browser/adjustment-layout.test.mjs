@@ -3,7 +3,7 @@
 // and other points, at 1280 and 800 px, in Chinese and in print. At 800 px nothing widens the page.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { EXPECTED, artifact, eventually, figures, launch, newContext, openApp } from './helpers.mjs';
+import { EXPECTED, artifact, eventually, figures, launch, newContext, openApp, paper, pointList } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -11,7 +11,8 @@ after(() => browser?.close());
 
 const SECTIONS = ['uncertainty-a', 'adjustment', 'statistics', 'residual-table', 'vectors', 'others-output'];
 
-/** The example with the tracker example in both frames, snooping on and two other points. */
+/** The example with the tracker example in both frames, S held, a bumped point, snooping on
+ * and two other points. */
 async function adjusted(t, options) {
   const context = await newContext(browser, options);
   const { page } = await openApp(t, browser, { context });
@@ -21,7 +22,11 @@ async function adjusted(t, options) {
     await page.getByTestId(`unc-kind-${f}`).selectOption('instrument');
     await page.getByTestId(`unc-example-${f}`).click();
   }
-  await page.getByTestId('levelled').click();
+  // A point bumped by 0.3 mm in y, for snooping to take out.
+  const a = paper.a.map((p) => [...p]);
+  a[3][1] += 0.3;
+  await page.getByTestId('points-a').fill(pointList(paper.ids, a));
+  await page.getByTestId('lock-s').check();
   await page.getByTestId('adjustment').getByTestId('snooping').check();
   await page.getByTestId('others-input').fill('P1, 100, 200, 300\nP2, 1000, 2000, 30\n');
   await page.getByTestId('others-table').waitFor();
