@@ -4,13 +4,14 @@
 import { parseBars } from '../lib/bars';
 import { compareMethods, type Comparison, type ExternalInput } from '../lib/compare';
 import { coordinates, pairPoints, type Pairing } from '../lib/pairing';
-import { parseNumber, parsePoints, type ParsedList } from '../lib/parse';
+import { parsePoints, type ParsedList } from '../lib/parse';
 import { checkBars, type BarCheck } from '../lib/scale-bars';
 import { applyTransform, fit } from '../lib/solver';
 import type { FitReport, Model, Statistics } from '../lib/types';
 import { lengthFactor, type ResidualUnit } from '../lib/units';
 import { attempt, failure, type Failure, type Outcome } from '../state/outcome';
 import type { AppState } from '../state/state';
+import { numberField, type Field } from './field';
 import { memoLast, memoText } from './memo';
 import { frameCovariances, rigorous, type Rigorous } from './rigorous';
 import { transformWithCovariance } from '../lib/adjust';
@@ -82,17 +83,6 @@ export interface Result {
   rigorousError: Failure | null;
   /** Pass or fail against the user's rules and the tests; null when no rule applies. */
   verdict: Verdict | null;
-}
-
-type Field = { ok: true; value: number | null } | { ok: false; error: Failure };
-
-/** A typed number field: null when empty, the value, or why it is refused (code `field_*` from
- * the number reader, or `field_range` with the allowed bound). */
-function numberField(text: string, allow: (v: number) => boolean, bound: string): Field {
-  if (text.trim() === '') return { ok: true, value: null };
-  const r = attempt(() => parseNumber(text));
-  if (!r.ok) return r;
-  return allow(r.value) ? r : failure('field_range', { text, bound });
 }
 
 const parseCached = memoText((text: string): Outcome<ParsedList> | null => (text.trim() === '' ? null : attempt(() => parsePoints(text))));

@@ -9,6 +9,7 @@ import type { Pairing } from '../lib/pairing';
 import type { Model } from '../lib/types';
 import { lengthFactor, type LengthUnit } from '../lib/units';
 import { attempt, failure, type Outcome } from '../state/outcome';
+import { numberField } from './field';
 import { PARAMETERS, type AppState, type FrameUncertainty } from '../state/state';
 
 export interface Rigorous {
@@ -23,11 +24,10 @@ export interface Rigorous {
 
 const ARCSEC = Math.PI / (180 * 3600);
 
-/** A positive number typed in a field, or the failure naming the field. */
+/** A positive number typed in an uncertainty field, or the failure naming the field. */
 function positive(text: string, field: string, allowZero = false): Outcome<number> {
-  const r = attempt(() => parseNumber(text));
-  if (!r.ok) return failure('uncertainty_field', { field, text });
-  return r.value > 0 || (allowZero && r.value === 0) ? r : failure('uncertainty_field', { field, text });
+  const f = numberField(text, (v) => v > 0 || (allowZero && v === 0), '> 0');
+  return f.ok && f.value !== null ? { ok: true, value: f.value } : failure('uncertainty_field', { field, text });
 }
 
 /** "x, y, z" (commas, semicolons or spaces), or the origin when empty. */

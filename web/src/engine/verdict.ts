@@ -2,7 +2,7 @@
 // its stated uncertainty) and, where the adjustment tests them, the global test and the outlier
 // tests. Each rule says its figure and its limit, so the banner can name the one that failed.
 import type { BarCheck } from '../lib/scale-bars';
-import { parseNumber } from '../lib/parse';
+import { numberField } from './field';
 import type { Solved } from './pipeline';
 
 export const RULES = ['max_d', 'mean_error', 'bar', 'global_test', 'outliers'] as const;
@@ -24,14 +24,10 @@ export interface Verdict {
   rules: Rule[];
 }
 
+/** A positive limit typed in a field, or null (empty or not a positive number: no rule). */
 function limit(text: string): number | null {
-  if (text.trim() === '') return null;
-  try {
-    const v = parseNumber(text);
-    return v > 0 ? v : null;
-  } catch {
-    return null;
-  }
+  const f = numberField(text, (v) => v > 0, '> 0');
+  return f.ok ? f.value : null;
 }
 
 /** The verdict on a fit, or null when no rule applies. `tolerance` and `meanError` are in the
