@@ -286,7 +286,7 @@ test('i. Keyboard focus stays on a lock checkbox after toggling it', async (t) =
   assert.equal(await page.evaluate(() => document.activeElement?.dataset.testid), 'lock-s');
 });
 
-test('b2. With σ known, the results summary\'s σ0 is the statistics section\'s unitless σ̂0', { todo: 'the summary shows σ̂0 = 0.941 as "940.7 µm" (a ratio scaled as a length)' }, async (t) => {
+test('b2. With σ known, the results summary\'s σ0 is the statistics section\'s unitless σ̂0, not a length', async (t) => {
   const page = await example(t);
   await trackerExample(page);
   const ratio = await statsRow(page, /unitless/);
