@@ -6,7 +6,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 import ts from 'typescript';
-import { ROOT, confirmClick, eventually, launch, openApp } from './helpers.mjs';
+import { ROOT, confirmClick, eventually, launch, openApp, paper, pointList } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -50,6 +50,51 @@ async function audit(t, lang) {
 for (const lang of ['en', 'zh']) {
   test(`${lang}: every visible interface text is a catalogue string`, async (t) => {
     const { found } = await audit(t, lang);
+    assert.deepEqual(found, [], `text outside the catalogue:\n  ${found.join('\n  ')}`);
+  });
+}
+
+/** The adjustment's texts that the example does not show: the instrument model's fields, σ known,
+ * the global test, a rejected point, the snooping log, a held parameter, σ of other points, and a
+ * field's message. */
+async function adjusted(page) {
+  for (const f of ['a', 'b']) {
+    await page.getByTestId(`uncertainty-${f}`).locator('summary').click();
+    await page.getByTestId(`unc-kind-${f}`).selectOption('instrument');
+    await page.getByTestId(`unc-example-${f}`).click();
+  }
+  const a = paper.a.map((p) => [...p]);
+  a[3][1] += 0.3;
+  await page.getByTestId('points-a').fill(pointList(paper.ids, a));
+  await page.getByTestId('lock-s').check();
+  await page.getByTestId('adjustment').getByTestId('snooping').check();
+  await page.getByTestId('others-input').fill('P1, 100, 200, 300\n');
+  await page.getByTestId('others-table').waitFor();
+  await page.getByTestId('statistics').getByTestId('snooping').waitFor();
+}
+
+/** A bad field of the adjustment the user asked for: its message stands in for the result. */
+async function badField(page) {
+  await page.getByTestId('centre').selectOption('point');
+  await page.getByTestId('centre-point').fill('nope');
+  await eventually(async () => assert.match(await page.locator('.error').first().innerText(), /nope/));
+}
+
+for (const lang of ['en', 'zh']) {
+  test(`${lang}: the adjustment's texts (σ known, snooping, a field's message) are catalogue strings`, async (t) => {
+    const { page } = await openApp(t, browser, { query: '?audit=i18n' });
+    await page.getByTestId('stat-m').waitFor();
+    await page.getByTestId('lang').selectOption(lang);
+    await eventually(async () => assert.equal(await page.getByTestId('lang').inputValue(), lang));
+    const found = [];
+    for (const [step, set] of [['adjusted', adjusted], ['bad field', badField]]) {
+      await set(page);
+      for (const media of ['screen', 'print']) {
+        await page.emulateMedia({ media });
+        found.push(...(await uncatalogued(page)).map((s) => `${step}, ${media}: ${s}`));
+      }
+      await page.emulateMedia({ media: 'screen' });
+    }
     assert.deepEqual(found, [], `text outside the catalogue:\n  ${found.join('\n  ')}`);
   });
 }
