@@ -53,13 +53,14 @@ pub(crate) fn duplicates(points: &[[f64; 3]], frame: Frame, used: &[bool]) -> Ve
     // Adding 0.0 maps −0.0 to +0.0 so that the total order puts equal points side by side.
     let key = |i: usize| points[i].map(|c| c + 0.0);
     let mut idx: Vec<usize> = (0..points.len()).filter(|&i| used[i]).collect();
-    idx.sort_unstable_by(|&i, &j| {
+    heap_sort(&mut idx, |i, j| {
         let (p, q) = (key(i), key(j));
         (0..3)
             .map(|k| p[k].total_cmp(&q[k]))
             .find(|o| o.is_ne())
             .unwrap_or(core::cmp::Ordering::Equal)
             .then(i.cmp(&j))
+            .is_lt()
     });
     idx.windows(2)
         .filter(|w| key(w[0]) == key(w[1]))
@@ -72,9 +73,58 @@ pub(crate) fn duplicates(points: &[[f64; 3]], frame: Frame, used: &[bool]) -> Ve
         .collect()
 }
 
+/// Sorts by a strict total order `less`: a heapsort of a few hundred bytes of wasm, where
+/// `sort_unstable_by` brought 5 KB. (With the index as the tie-break every sort gives the same
+/// order.)
+fn heap_sort(v: &mut [usize], less: impl Fn(usize, usize) -> bool) {
+    let sift = |v: &mut [usize], mut root: usize, end: usize| loop {
+        let mut child = 2 * root + 1;
+        if child >= end {
+            break;
+        }
+        if child + 1 < end && less(v[child], v[child + 1]) {
+            child += 1;
+        }
+        if !less(v[root], v[child]) {
+            break;
+        }
+        v.swap(root, child);
+        root = child;
+    };
+    let n = v.len();
+    for start in (0..n / 2).rev() {
+        sift(v, start, n);
+    }
+    for end in (1..n).rev() {
+        v.swap(0, end);
+        sift(v, 0, end);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn heap_sort_matches_the_standard_sort() {
+        let mut seed = 12345_u64;
+        for n in 0..40 {
+            let keys: Vec<u64> = (0..n)
+                .map(|_| {
+                    seed = seed
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    (seed >> 33) % 7
+                })
+                .collect();
+            let order = |i: usize, j: usize| keys[i].cmp(&keys[j]).then(i.cmp(&j));
+            let mut want: Vec<usize> = (0..n).rev().collect();
+            want.sort_unstable_by(|&i, &j| order(i, j));
+            let mut got: Vec<usize> = (0..n).rev().collect();
+            heap_sort(&mut got, |i, j| order(i, j).is_lt());
+            assert_eq!(got, want, "n = {n}");
+        }
+    }
 
     #[test]
     fn duplicates_are_found_in_any_order_and_ignore_excluded_points() {
