@@ -3,7 +3,7 @@
 // residual table's test columns, the vector plot, the result JSON and the fields' messages.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { EXPECTED, SINGLE_URL, download, eventually, figures, launch, newContext, openApp, paper, pointList } from './helpers.mjs';
+import { EXPECTED, SINGLE_URL, download, eventually, figures, launch, newContext, openApp, paper, pointList, stored } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -291,4 +291,56 @@ test('b2. With σ known, the results summary\'s σ0 is the statistics section\'s
   await trackerExample(page);
   const ratio = await statsRow(page, /unitless/);
   assert.equal(await page.getByTestId('stat-sigma0').locator('td').innerText(), ratio);
+});
+
+/** The state as saved, once it holds `needle`. */
+async function savedState(page, needle) {
+  const s = JSON.parse(await stored(page, needle));
+  return s.state ?? s;
+}
+
+test('j. An edit of one adjustment field keeps what was typed in the others (no stale state)', async (t) => {
+  const page = await example(t);
+  await uncertainty(page, 'a', 'instrument');
+  await page.getByTestId('unc-distanceA-a').fill('12');
+  await page.getByTestId('unc-distanceB-a').fill('0.9');
+  await page.getByTestId('unc-angleH-a').fill('1.5');
+  await page.getByTestId('unc-angleV-a').fill('2');
+  await page.getByTestId('stat-alpha').fill('1');
+  await page.getByTestId('stat-beta').fill('90');
+  await page.getByTestId('verdict-mean').fill('30');
+  await page.getByTestId('verdict-bar').fill('2');
+  await page.getByTestId('lock-value-tz').fill('1.5');
+  await page.getByTestId('lock-tz').check();
+  await page.getByTestId('adjustment').getByTestId('snooping').check();
+  const s = await savedState(page, '"snooping": true');
+  assert.equal(s.frames[0].uncertainty.distanceA, '12');
+  assert.deepEqual([s.frames[0].uncertainty.distanceB, s.frames[0].uncertainty.angleH, s.frames[0].uncertainty.angleV], ['0.9', '1.5', '2']);
+  assert.deepEqual([s.statistics.alpha, s.statistics.beta], ['1', '90']);
+  assert.deepEqual([s.verdict.meanError, s.verdict.barRatio], ['30', '2']);
+  assert.equal(s.locks.values[2], '1.5');
+  assert.equal(s.locks.held[2], true);
+  // What is shown is what is computed: Tz held at the value typed before the box was ticked.
+  await eventually(async () => assert.match(await page.getByTestId('param-tz').locator('td').first().innerText(), /^1\.50000 mm$/));
+  assert.equal(await page.getByTestId('lock-value-tz').inputValue(), '1.5');
+  assert.match(await statsRow(page, /^Global test$/), /at α = 1 %/);
+});
+
+test('k. The tracker example fills its fields and keeps what was typed elsewhere', async (t) => {
+  const page = await example(t);
+  await uncertainty(page, 'b', 'instrument');
+  await page.getByTestId('unc-angleH-b').fill('3');
+  const b = pointList(paper.ids, paper.b.map((p) => p.map((c) => c + 0.001)));
+  await page.getByTestId('points-b').fill(b);
+  await page.getByTestId('tolerance').fill('77');
+  await page.getByTestId('unc-example-b').click();
+  for (const [field, value] of [['distanceA', '8'], ['distanceB', '0.4'], ['angleH', '1.0'], ['angleV', '1.0'], ['angleUnit', 'arcsec']]) {
+    assert.equal(await page.getByTestId(`unc-${field}-b`).inputValue(), value, field);
+  }
+  assert.equal(await page.getByTestId('points-b').inputValue(), b, 'the list typed before the example is kept');
+  assert.equal(await page.getByTestId('tolerance').inputValue(), '77');
+  const s = await savedState(page, '"distanceA": "8"');
+  assert.equal(s.frames[1].text, b);
+  assert.equal(s.frames[1].uncertainty.angleH, '1.0');
+  assert.equal(await page.evaluate(() => document.activeElement?.dataset.testid), 'unc-example-b');
 });
