@@ -5,7 +5,7 @@ import { defineConfig, mergeConfig, type Plugin } from 'vite';
 import base from './vite.config.ts';
 
 // The element adopts its styles from ?inline strings; the CSS file library mode extracts from
-// side-effect imports (the chart's uPlot.min.css) would be a second, unused file.
+// side-effect imports would be a second, unused file.
 const dropCss: Plugin = {
   name: 'drop-extracted-css',
   enforce: 'post',

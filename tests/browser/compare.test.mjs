@@ -43,17 +43,17 @@ test('compare table: the paper\'s M and maxima per method, best marks on the sma
   }
 });
 
-test('compare charts: one figure with canvases per method, all the same size', async (t) => {
+test('compare charts: one figure with a chart per method, all the same size', async (t) => {
   const { page } = await openApp(t, browser);
   const grid = page.getByTestId('comparison').locator('figure');
   await eventually(async () => assert.equal(await grid.count(), 3));
   const sizes = [];
   for (let i = 0; i < 3; i++) {
-    const canvas = page.getByTestId(`compare-chart-${i}`).locator('.chart-screen canvas');
-    assert.equal(await canvas.count(), 1, `compare-chart-${i}`);
-    sizes.push(await canvas.evaluate((el) => `${el.width}×${el.height}`));
+    const chart = page.getByTestId(`compare-chart-${i}`).locator('svg.bars-chart');
+    assert.equal(await chart.count(), 1, `compare-chart-${i}`);
+    sizes.push(await chart.evaluate((el) => { const r = el.getBoundingClientRect(); return `${Math.round(r.width)}×${Math.round(r.height)}`; }));
   }
-  assert.equal(new Set(sizes).size, 1, `canvas sizes ${sizes}`);
+  assert.equal(new Set(sizes).size, 1, `chart sizes ${sizes}`);
   const titles = await page.getByTestId('comparison').locator('.chart-title').allInnerTexts();
   assert.deepEqual(titles, ['7-parameter', '6-parameter rigid', 'Tracker software (paper Table 3)']);
 });

@@ -99,10 +99,10 @@ test('print media: each printed chart fits the A4 text width', async (t) => {
   await page.emulateMedia({ media: 'print' });
   const charts = await page.locator('figure.chart').evaluateAll((figs) => figs.map((fig) => {
     const box = fig.getBoundingClientRect();
-    const canvas = fig.querySelector('.chart-print canvas').getBoundingClientRect();
-    return { id: fig.dataset.testid, figure: Math.round(box.right), canvas: Math.round(canvas.right) };
+    const chart = fig.querySelector('svg.bars-chart').getBoundingClientRect();
+    return { id: fig.dataset.testid, figure: Math.round(box.right), chart: Math.round(chart.right) };
   }));
   assert.equal(charts.length, 4);
-  const cropped = charts.filter((c) => c.canvas > c.figure + 1);
+  const cropped = charts.filter((c) => c.chart > c.figure + 1);
   assert.deepEqual(cropped, [], `printed charts wider than the page (${width} px), so cut off on paper`);
 });

@@ -34,9 +34,7 @@ const chart: Section = {
       inFit: rows.map((r) => r.inFit),
     };
     const unit = c.t(`units.${unitSlug(c.state.residualUnit)}`);
-    const handle = errorChart(c.t, data, { title: h('span', {}, c.t('chart.title')), unit, tolerance: c.result.tolerance, decimals: c.state.decimals, range: chartRange([data], c.result.tolerance) });
-    c.onDispose(handle.destroy);
-    el.append(handle.element);
+    el.append(errorChart(c.t, data, { title: h('span', {}, c.t('chart.title')), unit, tolerance: c.result.tolerance, decimals: c.state.decimals, range: chartRange([data], c.result.tolerance) }));
     return el;
   },
 };

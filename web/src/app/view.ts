@@ -56,8 +56,6 @@ export interface Ctx {
   note: string;
   /** Version, time and input hash for reports and exports (computed when asked). */
   meta(): { version: string; created: string; inputHash: string };
-  /** Registers clean-up for what this render created (chart instances). */
-  onDispose(f: () => void): void;
 }
 
 export interface Section {
@@ -75,7 +73,6 @@ export function group(deps: Section['deps'], render: (c: Ctx) => HTMLElement, ch
 interface Mounted {
   deps: readonly unknown[];
   node: Node;
-  dispose: (() => void)[];
   inner: Sections | null;
 }
 
@@ -115,20 +112,18 @@ export class Sections {
   }
 
   /** Rebuilds every section whose dependencies changed. */
-  draw(c: Omit<Ctx, 'onDispose'>): void {
+  draw(c: Ctx): void {
     this.sections.forEach((s, i) => {
-      const deps = s.deps({ ...c, onDispose: () => {} });
+      const deps = s.deps(c);
       const old = this.mounted[i];
       if (old && sameDeps(old.deps, deps)) {
         old.inner?.draw(c);
         return;
       }
-      const dispose: (() => void)[] = [];
-      const node = s.render({ ...c, onDispose: (f) => dispose.push(f) });
+      const node = s.render(c);
       const focus = old ? focusOf(old.node) : null;
       if (old) {
         old.inner?.destroy();
-        old.dispose.forEach((f) => f());
         this.host.replaceChild(node, old.node);
       } else {
         const next = this.mounted.slice(i + 1).find((m) => m)?.node ?? null;
@@ -137,7 +132,7 @@ export class Sections {
       const inner = s.children ? new Sections(node as HTMLElement, s.children) : null;
       inner?.draw(c);
       if (focus) restoreFocus(node, focus);
-      this.mounted[i] = { deps, node, dispose, inner };
+      this.mounted[i] = { deps, node, inner };
     });
   }
 
@@ -145,7 +140,6 @@ export class Sections {
   destroy(): void {
     for (const m of this.mounted) {
       m?.inner?.destroy();
-      m?.dispose.forEach((f) => f());
       if (m) this.host.removeChild(m.node);
     }
     this.mounted = this.sections.map(() => null);

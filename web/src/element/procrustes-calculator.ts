@@ -3,7 +3,6 @@
 // the a-points / b-points attributes (see options.ts); each computation dispatches `result`.
 // Styles are adopted sheets, so a strict CSP needs no 'unsafe-inline'.
 import appCss from '../styles.css?inline';
-import uplotCss from 'uplot/dist/uPlot.min.css?inline';
 import embedCss from '../embed/embed.css?inline';
 import { App } from '../app/app';
 import { resultDetail, type ResultDetail } from './detail';
@@ -19,7 +18,7 @@ let sheet: CSSStyleSheet | null = null;
 function styles(): CSSStyleSheet {
   if (!sheet) {
     sheet = new CSSStyleSheet();
-    sheet.replaceSync([appCss.replace(/:root\b/g, ':host'), uplotCss, embedCss].join('\n'));
+    sheet.replaceSync([appCss.replace(/:root\b/g, ':host'), embedCss].join('\n'));
   }
   return sheet;
 }

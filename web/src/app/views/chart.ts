@@ -1,13 +1,11 @@
-// Grouped bars of dx, dy and dz per point with the tolerance band, as in the paper's Figs 2-4.
-// Drawn with uPlot from columnar Float64Arrays. Each chart is drawn twice: at screen size, and at
-// twice the size for print, where CSS scales it down so lines and text stay sharp on paper. The
-// colour key is ours (HTML), so it prints, and a text summary stands in for the canvas.
-import uPlot from 'uplot';
-import 'uplot/dist/uPlot.min.css';
+// Grouped bars of dx, dy and dz per point with |d| and the tolerance band, as in the paper's
+// Figs 2-4, drawn as plain SVG: it scales to the page and to paper alike, and the colour key is
+// ours (HTML), so it prints. Hovering a point shows its ID and figures; a text summary stands in
+// for the picture.
 import { fixed } from '../../lib/format';
 import type { T } from '../../i18n/i18n';
 import { h } from '../dom';
-
+import { niceStep } from './vectors';
 export interface ChartData {
   ids: string[];
   dx: Float64Array;
@@ -18,7 +16,7 @@ export interface ChartData {
 }
 
 export interface ChartOptions {
-  /** Drawn above the chart by us, not by uPlot, so user text stays marked as data. */
+  /** Drawn above the chart as HTML, so user text stays marked as data. */
   title: HTMLElement;
   unit: string;
   tolerance: number;
@@ -53,75 +51,70 @@ function columns(data: ChartData, range: number): Float64Array[] {
 }
 
 /** dx, dy, dz, |d| and out of the fit; the same colours are in styles.css for the key. */
+/** dx, dy, dz, |d| and out of the fit; the same colours are in styles.css for the key. */
 const COLORS = ['#1f5fa8', '#d0731d', '#2e8b57'];
 const D_COLOR = '#1b1f24';
 const OUT_COLOR = '#8a939c';
+const SVG = 'http://www.w3.org/2000/svg';
+const W = 720;
+const H = 300;
+/** Plot area inside the SVG: room for the y axis on the left (styles.css indents the title by
+ * the same 60 px) and the point IDs below. */
+const BOX = { left: 60, right: 10, top: 10, bottom: 46 };
 const BAR = 0.26;
-/** Width of the y axis at screen scale; styles.css indents the title by it to centre it over the plot. */
-const Y_AXIS = 60;
 
-function build(t: T, data: ChartData, o: ChartOptions, target: HTMLElement, scale: number): uPlot {
+function el(tag: string, attrs: Record<string, string | number>, text?: string): SVGElement {
+  const e = document.createElementNS(SVG, tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+function draw(t: T, data: ChartData, o: ChartOptions, readout: HTMLElement): SVGElement {
   const n = data.ids.length;
-  const xs = Float64Array.from({ length: n }, (_, i) => i + 1);
-  const value = (_u: uPlot, v: number | null) => (v === null || !Number.isFinite(v) ? '' : fixed(v, o.decimals));
-  const series = (label: string, k: number): uPlot.Series => ({
-    label,
-    fill: COLORS[k],
-    stroke: COLORS[k],
-    width: 0,
-    value,
-    points: { show: false },
-    paths: uPlot.paths.bars!({
-      disp: {
-        x0: { unit: 1, values: () => Array.from(xs, (x) => x + (k - 1) * BAR - BAR / 2) },
-        size: { unit: 1, values: () => Array.from(xs, () => BAR * 0.92) },
-      },
-    }),
+  const [dx, dy, dz, dIn, dOut] = columns(data, o.range);
+  const pw = W - BOX.left - BOX.right;
+  const ph = H - BOX.top - BOX.bottom;
+  const X = (x: number) => BOX.left + ((x + 0.5) / Math.max(n, 1)) * pw;
+  const Y = (v: number) => BOX.top + ph / 2 - (v / o.range) * (ph / 2);
+  const svg = el('svg', { viewBox: `0 0 ${W} ${H}`, width: W, height: H, class: 'bars-chart' });
+  const step = niceStep(o.range / 2.5);
+  for (let v = -Math.floor(o.range / step) * step; v <= o.range + 1e-12; v += step) {
+    svg.append(el('line', { x1: BOX.left, x2: W - BOX.right, y1: Y(v), y2: Y(v), stroke: v === 0 ? '#999' : '#e3e6ea' }));
+    svg.append(el('text', { x: BOX.left - 6, y: Y(v) + 4, 'text-anchor': 'end', class: 'chart-tick' }, fixed(v, o.decimals)));
+  }
+  svg.append(el('text', { x: 14, y: BOX.top + ph / 2, transform: `rotate(-90 14 ${BOX.top + ph / 2})`, 'text-anchor': 'middle', class: 'chart-label' }, t('chart.axis', { unit: o.unit })));
+  svg.append(el('text', { x: BOX.left + pw / 2, y: H - 6, 'text-anchor': 'middle', class: 'chart-label' }, t('chart.point')));
+  // Every ID while they fit; beyond that every k-th.
+  const every = Math.max(1, Math.ceil(n / 40));
+  const slot = pw / Math.max(n, 1);
+  data.ids.forEach((id, i) => {
+    const g = el('g', { class: 'chart-point' });
+    [dx, dy, dz].forEach((col, k) => {
+      const v = col[i];
+      if (!Number.isFinite(v)) return;
+      const x = X(i) + ((k - 1) * BAR - BAR / 2 + 0.04) * slot;
+      const [y0, y1] = [Y(Math.max(v, 0)), Y(Math.min(v, 0))];
+      g.append(el('rect', { x, y: y0, width: BAR * 0.92 * slot, height: Math.max(y1 - y0, 0.5), fill: COLORS[k] }));
+    });
+    if (Number.isFinite(dIn[i])) g.append(el('circle', { cx: X(i), cy: Y(dIn[i]), r: 3.2, fill: D_COLOR }));
+    if (Number.isFinite(dOut[i])) g.append(el('circle', { cx: X(i), cy: Y(dOut[i]), r: 3.2, fill: '#fff', stroke: OUT_COLOR, 'stroke-width': 1.5 }));
+    // A transparent column over the point catches the hover for the read-out.
+    const hit = el('rect', { x: X(i) - slot / 2, y: BOX.top, width: slot, height: ph, fill: 'transparent' });
+    const figures = `${id}: dx ${fixed(data.dx[i], o.decimals)}, dy ${fixed(data.dy[i], o.decimals)}, dz ${fixed(data.dz[i], o.decimals)}, |d| ${fixed(Math.hypot(data.dx[i], data.dy[i], data.dz[i]), o.decimals)} ${o.unit}`;
+    hit.addEventListener('mouseenter', () => readout.replaceChildren(figures));
+    hit.addEventListener('mouseleave', () => readout.replaceChildren());
+    g.append(hit);
+    svg.append(g);
+    if (i % every === 0) svg.append(el('text', { x: X(i), y: BOX.top + ph + 16, 'text-anchor': 'middle', class: 'chart-tick' }, id));
   });
-  const font = `${12 * scale}px system-ui, sans-serif`;
-  const axis = { font, stroke: '#222', grid: { stroke: '#ddd', width: scale }, ticks: { stroke: '#999', width: scale } };
-  const tolerance = (u: uPlot) => {
-    if (!(o.tolerance > 0)) return;
-    const ctx = u.ctx;
-    ctx.save();
-    ctx.strokeStyle = '#b00020';
-    ctx.lineWidth = 1.5 * scale * uPlot.pxRatio;
-    ctx.setLineDash([6 * scale * uPlot.pxRatio, 4 * scale * uPlot.pxRatio]);
-    // Drawn at +tolerance for |d| and at ±tolerance for the components it bounds.
+  if (o.tolerance > 0) {
     for (const v of [o.tolerance, -o.tolerance]) {
-      const y = u.valToPos(v, 'y', true);
-      ctx.beginPath();
-      ctx.moveTo(u.bbox.left, y);
-      ctx.lineTo(u.bbox.left + u.bbox.width, y);
-      ctx.stroke();
+      svg.append(el('line', { x1: BOX.left, x2: W - BOX.right, y1: Y(v), y2: Y(v), stroke: '#b00020', 'stroke-width': 1.5, 'stroke-dasharray': '6 4' }));
     }
-    ctx.restore();
-  };
-  return new uPlot(
-    {
-      width: 720 * scale,
-      height: 300 * scale,
-      legend: { show: scale === 1, live: true },
-      cursor: { show: scale === 1, drag: { x: false, y: false } },
-      scales: { x: { time: false, range: [0.5, n + 0.5] }, y: { range: [-o.range, o.range] } },
-      axes: [
-        { ...axis, label: t('chart.point'), labelFont: font, splits: () => Array.from(xs), values: (_u, splits) => splits.map((v) => data.ids[v - 1] ?? '') },
-        { ...axis, label: t('chart.axis', { unit: o.unit }), labelFont: font, size: Y_AXIS * scale, values: (_u, splits) => splits.map((v) => fixed(v, o.decimals)) },
-      ],
-      series: [
-        // The hover label names the point, not its row number; idle, it is blank.
-        { label: t('chart.point'), value: (_u, v) => (v === null ? '' : (data.ids[Math.round(v) - 1] ?? '')) },
-        series(t('residuals.dx'), 0),
-        series(t('residuals.dy'), 1),
-        series(t('residuals.dz'), 2),
-        { label: t('residuals.d'), stroke: D_COLOR, width: 0, value, points: { show: true, size: 7 * scale, fill: D_COLOR, stroke: D_COLOR }, paths: () => null },
-        { label: t('chart.outOfFit'), stroke: OUT_COLOR, width: 0, value, points: { show: true, size: 7 * scale, fill: '#fff', stroke: OUT_COLOR, width: 1.5 * scale }, paths: () => null },
-      ],
-      hooks: { draw: [tolerance] },
-    },
-    [xs, ...columns(data, o.range)] as unknown as uPlot.AlignedData,
-    target,
-  );
+  }
+  svg.append(el('rect', { x: BOX.left, y: BOX.top, width: pw, height: ph, fill: 'none', stroke: '#d5dae0' }));
+  return svg;
 }
 
 /** The chart's content in words, for screen readers and as the canvas's text alternative. */
@@ -136,26 +129,20 @@ function describe(t: T, data: ChartData, o: ChartOptions): string {
   return t('chart.summary', { count: data.ids.length, x: worst(data.dx), y: worst(data.dy), z: worst(data.dz) });
 }
 
-export interface ChartHandle {
-  element: HTMLElement;
-  destroy(): void;
-}
-
-export function errorChart(t: T, data: ChartData, o: ChartOptions, testId = 'chart'): ChartHandle {
-  const screen = h('div', { class: 'chart-screen no-print', attrs: { 'aria-hidden': 'true' } });
-  const print = h('div', { class: 'chart-print print-only', attrs: { 'aria-hidden': 'true' } });
+export function errorChart(t: T, data: ChartData, o: ChartOptions, testId = 'chart'): HTMLElement {
+  const readout = h('p', { class: 'chart-readout no-print', attrs: { 'aria-hidden': 'true' } });
+  const picture = h('div', { class: 'chart-picture', attrs: { 'aria-hidden': 'true' } });
+  picture.append(draw(t, data, o, readout));
   const key = h('ul', { class: 'chart-key', attrs: { 'aria-hidden': 'true' } },
     (['residuals.dx', 'residuals.dy', 'residuals.dz'] as const).map((k, i) => h('li', {}, h('span', { class: `swatch swatch-${i}` }), t(k))),
     h('li', {}, h('span', { class: 'swatch swatch-d' }), t('residuals.d')),
     data.inFit.some((x) => !x) ? h('li', {}, h('span', { class: 'swatch swatch-out' }), t('chart.outOfFit')) : null,
     o.tolerance > 0 ? h('li', {}, h('span', { class: 'swatch tolerance-line' }), t('chart.tolerance', { value: `${fixed(o.tolerance, o.decimals)} ${o.unit}` })) : null,
   );
-  const element = h('figure', { class: 'chart', attrs: { 'data-testid': testId, role: 'img', 'aria-label': describe(t, data, o) } },
+  return h('figure', { class: 'chart', attrs: { 'data-testid': testId, role: 'img', 'aria-label': describe(t, data, o) } },
     h('div', { class: 'chart-title' }, o.title),
-    screen,
-    print,
+    picture,
+    readout,
     key,
   );
-  const plots = [build(t, data, o, screen, 1), build(t, data, o, print, 2)];
-  return { element, destroy: () => plots.forEach((p) => p.destroy()) };
 }

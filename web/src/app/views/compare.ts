@@ -88,12 +88,11 @@ function output(c: Ctx): HTMLElement {
   });
   const range = chartRange(sets, result.tolerance);
   const charts = cmp.methods.map((m, i) => errorChart(t, sets[i], { title: methodLabel(t, m), unit, tolerance: result.tolerance, decimals: dec, range }, `compare-chart-${i}`));
-  charts.forEach((ch) => c.onDispose(ch.destroy));
   append(el, [
     h('div', { class: 'scroll' }, h('table', { attrs: { 'data-testid': 'compare-table' } }, h('caption', {}, t('compare.caption', { unit })), h('thead', {}, head), h('tbody', {}, rows))),
     notes.length ? h('ul', { class: 'notes', attrs: { 'data-testid': 'compare-notes' } }, notes) : null,
     h('h3', {}, t('compare.charts')),
-    h('div', { class: 'chart-grid' }, charts.map((ch) => ch.element)),
+    h('div', { class: 'chart-grid' }, charts),
   ]);
   return el;
 }
