@@ -2,7 +2,10 @@
 import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 
-const BUDGET_GZIP = 64 * 1024;
+// Raised from 64 KB when the rigorous adjustment and its statistics came in (67.5 KB measured):
+// the budget that binds is the single HTML file's (scripts/size.mjs, 150 KB gzip), which inlines
+// the wasm deflated.
+const BUDGET_GZIP = 72 * 1024;
 const path = new URL('../web/pkg/procrustes_wasm_bg.wasm', import.meta.url);
 const bytes = readFileSync(path);
 const gz = gzipSync(bytes, { level: 9 }).length;
