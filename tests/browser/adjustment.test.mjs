@@ -344,3 +344,19 @@ test('k. The tracker example fills its fields and keeps what was typed elsewhere
   assert.equal(s.frames[1].uncertainty.angleH, '1.0');
   assert.equal(await page.evaluate(() => document.activeElement?.dataset.testid), 'unc-example-b');
 });
+
+test('l. The per-axis chart draws |d| for every point and a point out of the fit apart, with its key', async (t) => {
+  const page = await example(t);
+  const chart = page.getByTestId('chart').first();
+  const key = () => chart.locator('.chart-key li').allInnerTexts();
+  assert.ok((await key()).includes('|d|'), `chart key ${await key()}`);
+  assert.ok(!(await key()).includes('|d| out of the fit'));
+  // |d| is a filled dot per point in the fit; out of the fit, a hollow one.
+  const dots = () => chart.locator('svg circle').evaluateAll((cs) => cs.map((c) => c.getAttribute('fill')));
+  assert.equal((await dots()).filter((f) => f !== '#fff').length, paper.ids.length);
+  await page.locator('[data-testid="residual-row"][data-id="8"]').getByTestId('in-fit').uncheck();
+  await eventually(async () => assert.ok((await key()).includes('|d| out of the fit'), `chart key ${await key()}`));
+  const after = await dots();
+  assert.equal(after.filter((f) => f === '#fff').length, 1, `dots ${after}`);
+  assert.equal(after.filter((f) => f !== '#fff').length, paper.ids.length - 1);
+});
