@@ -81,7 +81,7 @@ function draw(t: T, data: ChartData, o: ChartOptions, readout: HTMLElement): SVG
   const step = niceStep(o.range / 2.5);
   for (let v = -Math.floor(o.range / step) * step; v <= o.range + 1e-12; v += step) {
     svg.append(el('line', { x1: BOX.left, x2: W - BOX.right, y1: Y(v), y2: Y(v), stroke: v === 0 ? '#999' : '#e3e6ea' }));
-    svg.append(el('text', { x: BOX.left - 6, y: Y(v) + 4, 'text-anchor': 'end', class: 'chart-tick' }, fixed(v, o.decimals)));
+    svg.append(el('text', { x: BOX.left - 6, y: Y(v) + 4, 'text-anchor': 'end', class: 'chart-tick', 'data-raw': 'true' }, fixed(v, o.decimals)));
   }
   svg.append(el('text', { x: 14, y: BOX.top + ph / 2, transform: `rotate(-90 14 ${BOX.top + ph / 2})`, 'text-anchor': 'middle', class: 'chart-label' }, t('chart.axis', { unit: o.unit })));
   svg.append(el('text', { x: BOX.left + pw / 2, y: H - 6, 'text-anchor': 'middle', class: 'chart-label' }, t('chart.point')));
@@ -106,7 +106,7 @@ function draw(t: T, data: ChartData, o: ChartOptions, readout: HTMLElement): SVG
     hit.addEventListener('mouseleave', () => readout.replaceChildren());
     g.append(hit);
     svg.append(g);
-    if (i % every === 0) svg.append(el('text', { x: X(i), y: BOX.top + ph + 16, 'text-anchor': 'middle', class: 'chart-tick' }, id));
+    if (i % every === 0) svg.append(el('text', { x: X(i), y: BOX.top + ph + 16, 'text-anchor': 'middle', class: 'chart-tick', 'data-raw': 'true' }, id));
   });
   if (o.tolerance > 0) {
     for (const v of [o.tolerance, -o.tolerance]) {

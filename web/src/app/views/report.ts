@@ -13,7 +13,7 @@ function header(c: Ctx): HTMLElement {
   const meta = c.meta();
   const unit = (u: Parameters<typeof unitSlug>[0]) => t(`units.${unitSlug(u)}`);
   const row = (key: MessageKey, value: HTMLElement) => h('tr', {}, h('th', { attrs: { scope: 'row' } }, t(key)), h('td', {}, value));
-  const model = result.fit?.ok ? t(`method.${result.fit.value.report.model.kind}`) : '—';
+  const model = result.fit?.ok ? h('span', {}, t(`method.${result.fit.value.report.model.kind}`)) : data('—');
   return h('section', { class: 'report-header print-only', attrs: { 'data-testid': 'report-header' } },
     h('h2', {}, t('report.title')),
     h('table', {}, h('tbody', {},
@@ -22,7 +22,7 @@ function header(c: Ctx): HTMLElement {
       row('report.hash', data(meta.inputHash)),
       row('report.frames', h('span', {}, t('report.frameLine', { a: state.frames[0].name, b: state.frames[1].name }))),
       row('report.units', h('span', {}, t('report.unitLine', { input: unit(state.inputUnit), residual: unit(state.residualUnit) }))),
-      row('report.model', h('span', {}, model)),
+      row('report.model', model),
       row('report.tolerance', result.tolerance > 0 ? h('span', {}, data(fixed(result.tolerance, state.decimals)), ` ${unit(state.residualUnit)}`) : h('span', {}, t('report.toleranceOff'))),
       row('report.direction', data('B → A: a = S·R·b + T')),
     )),

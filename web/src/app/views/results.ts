@@ -140,7 +140,8 @@ function solvedView(c: Ctx, s: Solved, p: Pairing): HTMLElement[] {
           worst ? stat(t, 'results.worst', h('span', {}, data(worst.id, 'id'), ' ', t('results.worstD', { d: fixed(worst.d, state.decimals), unit: resUnit })), 'stat-worst') : null,
           stat(t, 'results.used', data(`${r.used.count} / ${r.all.count}`), 'stat-n'),
           stat(t, 'results.redundancy', data(String(r.redundancy)), 'stat-r', { p: r.parameterCount }),
-          stat(t, 'results.sigma0', withUnit(fixed(r.sigma0 * s.residualFactor, state.decimals), resUnit), 'stat-sigma0'),
+          // With stated σ the adjustment's σ̂0 is a ratio (a priori 1), not a length.
+          stat(t, 'results.sigma0', s.rigorous?.primary && s.rigorous.known ? data(fixed(r.sigma0, 3)) : withUnit(fixed(r.sigma0 * s.residualFactor, state.decimals), resUnit), 'stat-sigma0'),
         ].filter((x): x is HTMLElement => x !== null)),
       ),
       h('div', { class: 'block' },

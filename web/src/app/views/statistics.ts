@@ -11,6 +11,8 @@ import { errorText } from '../messages';
 import type { Ctx, Section } from '../view';
 
 const PARAMETER_LABELS = ['Tx', 'Ty', 'Tz', 'εX', 'εY', 'εZ', 'S'];
+/** Rows whose value is a catalogue sentence, not a figure: interface text, not data. */
+const PROSE = new Set<MessageKey>(['stats.model', 'stats.global', 'stats.levels']);
 
 function ruleText(c: Ctx, r: Rule, ids: string[]): string {
   const { t, state } = c;
@@ -68,7 +70,7 @@ function render(c: Ctx): HTMLElement {
   ];
   append(section, [
     rig.assumedExact.length ? h('p', { class: 'warn' }, t('stats.assumedExact', { frames: rig.assumedExact.map((i) => 'AB'[i]).join(', ') })) : null,
-    h('table', { class: 'summary', attrs: { 'data-testid': 'stats-table' } }, h('tbody', {}, rows.map(([k, v]) => h('tr', {}, h('th', { attrs: { scope: 'row' } }, t(k)), h('td', {}, data(v)))))),
+    h('div', { class: 'scroll' }, h('table', { class: 'summary', attrs: { 'data-testid': 'stats-table' } }, h('tbody', {}, rows.map(([k, v]) => h('tr', {}, h('th', { attrs: { scope: 'row' } }, t(k)), h('td', {}, PROSE.has(k) ? v : data(v))))))),
     h('p', { class: 'hint' }, t(rig.known ? 'stats.noteKnown' : 'stats.noteEstimated')),
     adj.snooping.length
       ? h('div', { attrs: { 'data-testid': 'snooping' } },

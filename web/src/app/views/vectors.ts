@@ -73,15 +73,16 @@ function panel(d: VectorData, axes: [number, number], title: string, k: number, 
   svg.append(el('rect', { x: 0.5, y: 0.5, width: W - 1, height: H - 1, fill: 'none', stroke: '#d5dae0' }));
   svg.append(el('text', { x: 8, y: 16, class: 'vector-title' }, title));
   const axisName = (i: number) => 'xyz'[i];
-  svg.append(el('text', { x: W - 8, y: H - 8, 'text-anchor': 'end', class: 'vector-axis' }, `${axisName(u)} →`));
-  svg.append(el('text', { x: 8, y: H - 8, class: 'vector-axis' }, `↑ ${axisName(v)}`));
+  // Axis symbols and point IDs are data, the same in every language.
+  svg.append(el('text', { x: W - 8, y: H - 8, 'text-anchor': 'end', class: 'vector-axis', 'data-raw': 'true' }, `${axisName(u)} →`));
+  svg.append(el('text', { x: 8, y: H - 8, class: 'vector-axis', 'data-raw': 'true' }, `↑ ${axisName(v)}`));
   d.ids.forEach((id, i) => {
     const [px, py, qx, qy] = [X(xs[i]), Y(ys[i]), X(tipX[i]), Y(tipY[i])];
     const used = d.inFit[i];
     const colour = i === d.worst ? '#b00020' : used ? '#1f5fa8' : '#8a939c';
     svg.append(el('line', { x1: px, y1: py, x2: qx, y2: qy, stroke: colour, 'stroke-width': 1.6, 'stroke-dasharray': used ? 'none' : '4 3', 'marker-end': `url(#${used ? (i === d.worst ? ids.worst : ids.fit) : ids.out})` }));
     svg.append(el('circle', { cx: px, cy: py, r: 3, fill: used ? colour : '#fff', stroke: colour, 'stroke-width': 1.2 }));
-    if (label(i)) svg.append(el('text', { x: px + 5, y: py - 5, class: i === d.worst ? 'vector-worst' : 'vector-label' }, id));
+    if (label(i)) svg.append(el('text', { x: px + 5, y: py - 5, class: i === d.worst ? 'vector-worst' : 'vector-label', 'data-raw': 'true' }, id));
   });
   const defs = el('defs', {});
   for (const [name, colour] of [['fit', '#1f5fa8'], ['worst', '#b00020'], ['out', '#8a939c']] as const) {
