@@ -65,7 +65,7 @@ function render(c: Ctx): HTMLElement {
   centre.value = state.centre.kind;
   const stat = (key: keyof AppState['statistics'] & ('alpha' | 'alpha0' | 'beta'), label: MessageKey) =>
     text(t(label), state.statistics[key], `stat-${key}`, (v) => edit({ statistics: { ...edit.current().statistics, [key]: v } }));
-  return h('section', { class: 'adjustment', attrs: { 'aria-labelledby': 'adj-title', 'data-testid': 'adjustment' } },
+  return h('section', { class: 'adjustment no-print', attrs: { 'aria-labelledby': 'adj-title', 'data-testid': 'adjustment' } },
     h('h2', { id: 'adj-title' }, t('adj.title')),
     h('div', { class: 'grid' },
       h('div', { class: 'block' },

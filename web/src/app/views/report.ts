@@ -8,6 +8,13 @@ import { frameLetter } from '../../state/state';
 import { data, h } from '../dom';
 import type { Ctx, Section } from '../view';
 
+/** The held parameters as the printed report lists them, e.g. "εX = 0, εY = 0". */
+function held(c: Ctx): HTMLElement {
+  const symbols = ['tx', 'ty', 'tz', 'εX', 'εY', 'εZ', 'S'];
+  const list = c.state.locks.held.flatMap((on, k) => (on ? [`${symbols[k]} = ${c.state.locks.values[k].trim() || (k === 6 ? '1' : '0')}`] : []));
+  return list.length ? data(list.join(', ')) : h('span', {}, c.t('report.heldNone'));
+}
+
 function header(c: Ctx): HTMLElement {
   const { t, state, result } = c;
   const meta = c.meta();
@@ -24,6 +31,7 @@ function header(c: Ctx): HTMLElement {
       row('report.units', h('span', {}, t('report.unitLine', { input: unit(state.inputUnit), residual: unit(state.residualUnit) }))),
       row('report.model', model),
       row('report.tolerance', result.tolerance > 0 ? h('span', {}, data(fixed(result.tolerance, state.decimals)), ` ${unit(state.residualUnit)}`) : h('span', {}, t('report.toleranceOff'))),
+      row('report.held', held(c)),
       row('report.direction', data('B → A: a = S·R·b + T')),
     )),
   );
@@ -46,7 +54,7 @@ function appendix(c: Ctx): HTMLElement {
 }
 
 export const reportHeader: Section = {
-  deps: (c) => [c.lang, c.result.fit, c.result.tolerance, c.state.frames.map((f) => f.name).join('\u0000'), c.state.inputUnit, c.state.residualUnit, c.state.decimals, ...c.result.frames],
+  deps: (c) => [c.lang, c.result.fit, c.result.tolerance, JSON.stringify(c.state.locks), c.state.frames.map((f) => f.name).join('\u0000'), c.state.inputUnit, c.state.residualUnit, c.state.decimals, ...c.result.frames],
   render: header,
 };
 

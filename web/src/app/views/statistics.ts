@@ -14,6 +14,11 @@ const PARAMETER_LABELS = ['Tx', 'Ty', 'Tz', 'εX', 'εY', 'εZ', 'S'];
 /** Rows whose value is a catalogue sentence, not a figure: interface text, not data. */
 const PROSE = new Set<MessageKey>(['stats.model', 'stats.global', 'stats.levels']);
 
+/** A p-value readable at any size: two significant digits, in exponent form below 10⁻⁴. */
+function pValue(p: number): string {
+  return p < 1e-4 ? p.toExponential(1) : sigma(p);
+}
+
 function ruleText(c: Ctx, r: Rule, ids: string[]): string {
   const { t, state } = c;
   const unit = t(`units.${unitSlug(state.residualUnit)}`);
@@ -58,12 +63,15 @@ function render(c: Ctx): HTMLElement {
   const g = adj.global;
   const lv = adj.testOptions;
   const pct = (x: number) => `${Number((x * 100).toPrecision(3))} %`;
+  const unit = t(`units.${unitSlug(c.state.residualUnit)}`);
+  // With unit weights (σ = 1 in the input unit) σ̂0 is a length; with stated σ, a ratio.
+  const sigma0Text = (v: number) => (rig.known ? fixed(v, 3) : `${fixed(v * fit.residualFactor, c.state.decimals)} ${unit}`);
   const rows: [MessageKey, string][] = [
     ['stats.model', t(rig.known ? 'stats.known' : 'stats.estimated')],
     // With unit weights (σ = 1 in the input unit) σ̂0 is a length; with stated σ, a ratio.
-    rig.known ? ['stats.sigma0', fixed(adj.sigma0, 3)] : ['stats.sigma0Length', `${fixed(adj.sigma0 * fit.residualFactor, c.state.decimals)} ${t(`units.${unitSlug(c.state.residualUnit)}`)}`],
+    [rig.known ? 'stats.sigma0' : 'stats.sigma0Length', sigma0Text(adj.sigma0)],
     ['stats.redundancy', String(adj.redundancy)],
-    ['stats.global', g.tested ? t('stats.globalLine', { omega: fixed(g.omega, 2), r: g.redundancy, critical: fixed(g.critical, 2), p: sigma(g.pValue), alpha: pct(lv.alpha) }) : t('stats.globalUntested')],
+    ['stats.global', g.tested ? t('stats.globalLine', { omega: fixed(g.omega, 2), r: g.redundancy, critical: fixed(g.critical, 2), p: pValue(g.pValue), alpha: pct(lv.alpha) }) : t('stats.globalUntested')],
     ['stats.levels', t('stats.levelsLine', { alpha0: pct(lv.alpha0), beta: pct(lv.beta), w: fixed(adj.tests.wCritical, 2), t3: fixed(adj.tests.t3Critical, 2) })],
     ['stats.largest', adj.tests.largest >= 0 ? ids[adj.tests.largest] : '—'],
     ['stats.iterations', String(adj.iterations)],
@@ -75,7 +83,11 @@ function render(c: Ctx): HTMLElement {
     adj.snooping.length
       ? h('div', { attrs: { 'data-testid': 'snooping' } },
           h('h3', {}, t('stats.snooping')),
-          h('ol', {}, adj.snooping.map((s) => h('li', {}, t('stats.snoopStep', { id: ids[s.point] ?? String(s.point + 1), statistic: fixed(s.statistic, 2), critical: fixed(s.critical, 2), sigma0: fixed(s.sigma0, 3) })))),
+          // Each round: the adjustment's σ̂0 and largest test; a rejected point is removed before the next.
+          h('ol', {}, adj.snooping.map((s) => {
+            const params = { id: ids[s.point] ?? String(s.point + 1), statistic: fixed(s.statistic, 2), critical: fixed(s.critical, 2), sigma0: sigma0Text(s.sigma0) };
+            return h('li', {}, t(s.removed ? 'stats.snoopStep' : 'stats.snoopEnd', params));
+          })),
         )
       : null,
     h('h3', {}, t('stats.correlation')),

@@ -62,8 +62,11 @@ function panel(d: VectorData, axes: [number, number], title: string, k: number, 
   // The panel holds the points and the arrow tips.
   const tipX = xs.map((x, i) => x + k * d.residuals[3 * i + u]);
   const tipY = ys.map((y, i) => y + k * d.residuals[3 * i + v]);
-  const [x0, x1] = [Math.min(...xs, ...tipX), Math.max(...xs, ...tipX)];
-  const [y0, y1] = [Math.min(...ys, ...tipY), Math.max(...ys, ...tipY)];
+  // Tips of points out of the fit do not size the panel (their arrows may be long); they are clipped.
+  const fitX = tipX.filter((_, i) => d.inFit[i]);
+  const fitY = tipY.filter((_, i) => d.inFit[i]);
+  const [x0, x1] = [Math.min(...xs, ...fitX), Math.max(...xs, ...fitX)];
+  const [y0, y1] = [Math.min(...ys, ...fitY), Math.max(...ys, ...fitY)];
   const scale = Math.min((W - 2 * PAD) / (x1 - x0 || 1), (H - 2 * PAD) / (y1 - y0 || 1));
   const cx = (x0 + x1) / 2;
   const cy = (y0 + y1) / 2;
