@@ -126,7 +126,7 @@ test('d. A bumped point is rejected, and data snooping takes it out of the fit a
   assert.equal(await outliers.getAttribute('class'), 'rule-pass');
 });
 
-test('d2. Every step of the snooping log that says "Removed" names a point out of the fit', { todo: 'the last (clean) round is logged as "Removed 8: test 2.92 over the critical 9.73" though 8 stays in the fit' }, async (t) => {
+test('d2. Every step of the snooping log that says "Removed" names a point out of the fit', async (t) => {
   const page = await example(t);
   await page.getByTestId('points-a').fill(bumped().text);
   await page.getByTestId('adjustment').getByTestId('snooping').check();
@@ -185,7 +185,7 @@ test('f. Bad adjustment fields name the field and the text, keep every input, an
     {
       name: 'σ "0"',
       set: async () => { await uncertainty(page, 'a', 'isotropic'); await page.getByTestId('unc-sigma-a').fill('0'); },
-      field: 'unc-sigma-a', text: '0', message: /frame A: the uncertainty field sigma \("0"\) must be a positive number/,
+      field: 'unc-sigma-a', text: '0', message: /frame A: the uncertainty field σ \("0"\) must be a positive number/,
       undo: async () => page.getByTestId('unc-kind-a').selectOption('none'),
     },
     {
@@ -203,7 +203,7 @@ test('f. Bad adjustment fields name the field and the text, keep every input, an
     {
       name: 'α "150"',
       set: async () => page.getByTestId('stat-alpha').fill('150'),
-      field: 'stat-alpha', text: '150', message: /the test level alpha \("150"\) must be a percentage between 0 and 100/, keepsFit: true,
+      field: 'stat-alpha', text: '150', message: /the test level α, global test \("150"\) must be a percentage between 0 and 100/, keepsFit: true,
       undo: async () => page.getByTestId('stat-alpha').fill('5'),
     },
   ];
