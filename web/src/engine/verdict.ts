@@ -5,7 +5,7 @@ import type { BarCheck } from '../lib/scale-bars';
 import { numberField } from './field';
 import type { Solved } from './pipeline';
 
-export const RULES = ['max_d', 'mean_error', 'bar', 'global_test', 'outliers'] as const;
+export const RULES = ['max_d', 'mean_error', 'bar', 'global_test', 'outliers', 'snooped'] as const;
 export type RuleCode = (typeof RULES)[number];
 
 export interface Rule {
@@ -17,6 +17,8 @@ export interface Rule {
   limit: number;
   /** The point concerned (worst |d|, largest test), or −1. */
   point: number;
+  /** For `snooped`: every point removed, in order. */
+  points?: number[];
 }
 
 export interface Verdict {
@@ -49,6 +51,10 @@ export function verdictOf(s: Solved, tolerance: number, meanError: string, barRa
   if (adj) {
     const rejected = adj.tests.rejected.filter(Boolean).length;
     rules.push({ code: 'outliers', passed: rejected === 0, value: rejected, limit: 0, point: adj.tests.largest });
+    // Points data snooping took out are named in the verdict, so a PASS never hides them; the
+    // user decides whether the station move stands without them.
+    const removed = adj.snooping.filter((x) => x.removed);
+    if (removed.length) rules.push({ code: 'snooped', passed: false, value: removed.length, limit: 0, point: removed[0].point, points: removed.map((x) => x.point) });
   }
   return rules.length ? { passed: rules.every((x) => x.passed), rules } : null;
 }

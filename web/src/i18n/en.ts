@@ -258,6 +258,7 @@ const ui = {
   'verdict.global_test.fail': 'Global test failed: Ω = {omega} > {critical}; the stated uncertainties do not explain the residuals.',
   'verdict.outliers.pass': 'No point is rejected by the outlier tests.',
   'verdict.outliers.fail': '{count, plural, one {# point is} other {# points are}} rejected as outliers; the largest test value is at point {point}.',
+  'verdict.snooped.fail': 'Data snooping removed {count, plural, one {# point} other {# points}} from the fit: {ids}. Check them before signing off.',
   'stats.title': 'Statistical tests',
   'stats.unavailable': 'The tests could not be computed: {message}',
   'stats.model': 'σ0',

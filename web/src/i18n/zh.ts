@@ -259,6 +259,7 @@ export const zh: Catalogue = {
   'verdict.global_test.fail': '整体检验未通过：Ω = {omega} > {critical}；给定的不确定度不能解释残差。',
   'verdict.outliers.pass': '粗差检验未剔除任何点。',
   'verdict.outliers.fail': '{count} 个点被判为粗差；最大检验值位于点 {point}。',
+  'verdict.snooped.fail': '数据探测从计算中剔除了 {count} 个点：{ids}。签署前请检查这些点。',
   'stats.title': '统计检验',
   'stats.unavailable': '无法计算检验：{message}',
   'stats.model': 'σ0',

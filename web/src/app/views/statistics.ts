@@ -27,6 +27,7 @@ function ruleText(c: Ctx, r: Rule, ids: string[]): string {
   const params = { value: fixed(r.value, r.code === 'bar' ? 2 : d), limit: fixed(r.limit, r.code === 'bar' ? 2 : d), unit, point };
   if (r.code === 'global_test') return t(r.passed ? 'verdict.global_test.pass' : 'verdict.global_test.fail', { omega: fixed(r.value, 2), critical: fixed(r.limit, 2) });
   if (r.code === 'outliers') return t(r.passed ? 'verdict.outliers.pass' : 'verdict.outliers.fail', { count: r.value, point });
+  if (r.code === 'snooped') return t('verdict.snooped.fail', { count: r.value, ids: (r.points ?? []).map((k) => ids[k] ?? String(k + 1)).join(', ') });
   return t(`verdict.${r.code}.${r.passed ? 'pass' : 'fail'}` as MessageKey, params);
 }
 
