@@ -388,6 +388,10 @@ describe('data snooping on a planted 1 mm bump', () => {
     if (!r.pairing?.ok) throw new Error('no pairing');
     const doc = JSON.parse(resultJson(base, s, r.pairing.value, meta));
     expect(doc.adjustment.snooping.filter((x: { removed: string | null }) => x.removed === '5')).toHaveLength(1);
+    // The verdict names what snooping removed, and fails on it, so a PASS cannot hide it.
+    const snooped = r.verdict?.rules.find((x) => x.code === 'snooped');
+    expect(snooped).toMatchObject({ passed: false, value: 1, points: [4] });
+    expect(r.verdict?.passed).toBe(false);
   });
 });
 
