@@ -69,26 +69,62 @@ pub fn adjust(
     centre_point: u32,
     max_iterations: u32,
 ) -> Result<AdjustResult, JsError> {
-    let cov_a = cov_a
-        .as_deref()
-        .map(|c| covariances(c, "cov_a"))
-        .transpose()?;
-    let cov_b = cov_b
-        .as_deref()
-        .map(|c| covariances(c, "cov_b"))
-        .transpose()?;
-    let in_fit: Option<Vec<bool>> = in_fit.map(|f| f.iter().map(|&x| x != 0).collect());
-    let options = procrustes::AdjustOptions {
+    let args = AdjustArgs {
         cov_a,
         cov_b,
-        in_fit: in_fit.as_deref(),
-        locks: self::locks(locks).map_err(|e| JsError::new(&e))?,
-        centre: centre(centre_kind, centre_point).map_err(|e| JsError::new(&e))?,
-        max_iterations: max_iterations as usize,
+        in_fit,
+        locks,
+        centre_kind,
+        centre_point,
+        max_iterations,
     };
-    procrustes::adjust(triples(a, "A")?, triples(b, "B")?, &options)
-        .map(AdjustResult)
-        .map_err(|e| error(&e))
+    args.with(|options| {
+        procrustes::adjust(triples(a, "A")?, triples(b, "B")?, options)
+            .map(AdjustResult)
+            .map_err(|e| error(&e))
+    })
+}
+
+/// The adjustment's options as they cross the boundary, shared by `adjust` and `snoop`.
+pub(crate) struct AdjustArgs<'a> {
+    pub cov_a: Option<Vec<f64>>,
+    pub cov_b: Option<Vec<f64>>,
+    pub in_fit: Option<Vec<u8>>,
+    pub locks: &'a [f64],
+    pub centre_kind: &'a str,
+    pub centre_point: u32,
+    pub max_iterations: u32,
+}
+
+impl AdjustArgs<'_> {
+    /// Checks and converts the arguments, and runs `f` with the options they make.
+    pub fn with<R>(
+        &self,
+        f: impl FnOnce(&procrustes::AdjustOptions<'_>) -> Result<R, JsError>,
+    ) -> Result<R, JsError> {
+        let cov_a = self
+            .cov_a
+            .as_deref()
+            .map(|c| covariances(c, "cov_a"))
+            .transpose()?;
+        let cov_b = self
+            .cov_b
+            .as_deref()
+            .map(|c| covariances(c, "cov_b"))
+            .transpose()?;
+        let in_fit: Option<Vec<bool>> = self
+            .in_fit
+            .as_ref()
+            .map(|f| f.iter().map(|&x| x != 0).collect());
+        f(&procrustes::AdjustOptions {
+            cov_a,
+            cov_b,
+            in_fit: in_fit.as_deref(),
+            locks: locks(self.locks).map_err(|e| JsError::new(&e))?,
+            centre: centre(self.centre_kind, self.centre_point).map_err(|e| JsError::new(&e))?,
+            max_iterations: self.max_iterations as usize,
+        })
+    }
 }
 
 /// Carries points measured in B (x, y, z triples) into A with their covariances; `cov` holds 9

@@ -6,7 +6,7 @@ use procrustes::testing::{largest, test_adjustment, GlobalTest, PointTest, TestO
 use procrustes::{Frame, Instrument, SnoopEnd, SnoopStep};
 use wasm_bindgen::prelude::*;
 
-use crate::adjust::{centre, covariances, locks, AdjustResult};
+use crate::adjust::{AdjustArgs, AdjustResult};
 use crate::convert::{error, shape_error, triples};
 
 /// Covariances of points measured by a laser tracker or laser radar: `points` as x, y, z
@@ -87,26 +87,20 @@ pub fn snoop(
     beta: f64,
     sigma0_known: bool,
 ) -> Result<SnoopResult, JsError> {
-    let cov_a = cov_a
-        .as_deref()
-        .map(|c| covariances(c, "cov_a"))
-        .transpose()?;
-    let cov_b = cov_b
-        .as_deref()
-        .map(|c| covariances(c, "cov_b"))
-        .transpose()?;
-    let in_fit: Option<Vec<bool>> = in_fit.map(|f| f.iter().map(|&x| x != 0).collect());
-    let adjust_options = procrustes::AdjustOptions {
+    let args = AdjustArgs {
         cov_a,
         cov_b,
-        in_fit: in_fit.as_deref(),
-        locks: locks(locks_given).map_err(|e| JsError::new(&e))?,
-        centre: centre(centre_kind, centre_point).map_err(|e| JsError::new(&e))?,
-        max_iterations: max_iterations as usize,
+        in_fit,
+        locks: locks_given,
+        centre_kind,
+        centre_point,
+        max_iterations,
     };
     let o = options(alpha, alpha0, beta, sigma0_known);
-    let s = procrustes::snoop(triples(a, "A")?, triples(b, "B")?, &adjust_options, &o)
-        .map_err(|e| error(&e))?;
+    let s = args.with(|adjust_options| {
+        procrustes::snoop(triples(a, "A")?, triples(b, "B")?, adjust_options, &o)
+            .map_err(|e| error(&e))
+    })?;
     Ok(SnoopResult {
         result: s.adjustment,
         tests: Tests {
