@@ -83,11 +83,7 @@ fn bench(c: &mut Criterion) {
     }
     group.finish();
 
-    let (a, b) = data(ADJUST_POINTS);
-    let (ca, cb) = (
-        covariances(&a, [100.0, 200.0, 1500.0]),
-        covariances(&b, [-300.0, 50.0, 1400.0]),
-    );
+    let (a, b, ca, cb) = adjust_inputs();
     let options = AdjustOptions {
         cov_a: Some(&ca),
         cov_b: Some(&cb),
@@ -110,12 +106,19 @@ fn bench(c: &mut Criterion) {
 /// Points of the rigorous adjustment's benchmark.
 const ADJUST_POINTS: usize = 1_000;
 
-fn adjust_summary() {
+/// The adjustment's points and their tracker-like covariances, instruments in each frame.
+#[allow(clippy::type_complexity)]
+fn adjust_inputs() -> (Vec<[f64; 3]>, Vec<[f64; 3]>, Vec<Cov3>, Vec<Cov3>) {
     let (a, b) = data(ADJUST_POINTS);
     let (ca, cb) = (
         covariances(&a, [100.0, 200.0, 1500.0]),
         covariances(&b, [-300.0, 50.0, 1400.0]),
     );
+    (a, b, ca, cb)
+}
+
+fn adjust_summary() {
+    let (a, b, ca, cb) = adjust_inputs();
     let options = AdjustOptions {
         cov_a: Some(&ca),
         cov_b: Some(&cb),

@@ -84,11 +84,11 @@ pub use adjust::{
 };
 pub use error::{Axis, Error, Frame};
 pub use fit::{fit, Fit, FitOptions, DIAGNOSTICS_LIMIT};
+pub use instrument::{point_covariance, point_covariances, Instrument};
 pub use message::{Details, Value};
 pub use model::Model;
 pub use nalgebra;
 pub use scale_bar::{check_scale_bars, BarLengths, ScaleBar, ScaleBarCheck};
-pub use instrument::{point_covariance, point_covariances, Instrument};
 pub use similarity::Similarity;
 pub use snooping::{snoop, SnoopEnd, SnoopStep, Snooping};
 pub use statistics::{distance, score, Statistics};
