@@ -10,7 +10,6 @@ import {
   splitHeader,
   tokenise,
   type ParsedList,
-  type ParsedPoint,
   type Row,
   type Separator,
 } from './parse';
@@ -49,14 +48,21 @@ function barRows(rows: Row[], separator: Separator): Bar[] {
 // The stem, then the last `-`, `_` or `.`, then the end: a or 1 first, b or 2 second.
 const END = /^(.+)[-_.]([ab12])$/i;
 
+interface End {
+  id: string;
+  xyz: [number, number, number];
+  line: number;
+}
+
 function barEnds(list: ParsedList): Bar[] {
-  if (!list.hasIds) {
-    const line = list.points[0].line;
+  if (!list.ids) {
+    const line = list.lines[0];
     throw new ProcrustesError('bar_ids', { line });
   }
-  const bars = new Map<string, [ParsedPoint | null, ParsedPoint | null]>();
-  for (const p of list.points) {
-    const id = p.id as string;
+  const bars = new Map<string, [End | null, End | null]>();
+  for (let i = 0; i < list.count; i++) {
+    const p: End = { id: list.ids[i], xyz: [list.xyz[3 * i], list.xyz[3 * i + 1], list.xyz[3 * i + 2]], line: list.lines[i] };
+    const id = p.id;
     const m = END.exec(id);
     if (m === null) {
       throw new ProcrustesError('bar_end_name', { line: p.line, id });
@@ -76,7 +82,7 @@ function barEnds(list: ParsedList): Bar[] {
       const line = (end1 ?? end2)!.line;
       throw new ProcrustesError('bar_incomplete', { bar: id, line });
     }
-    const endIds: [string, string] = [end1.id as string, end2.id as string];
+    const endIds: [string, string] = [end1.id, end2.id];
     return { id, end1: end1.xyz, end2: end2.xyz, lines: [end1.line, end2.line], endIds };
   });
 }

@@ -2,6 +2,7 @@
 // fit, and any number of external results (B's points carried into A by another tool), scored
 // with the same statistics over the same points.
 import { ProcrustesError } from './errors';
+import { packedAt } from './packed';
 import { coordinates, type Pairing } from './pairing';
 import type { ParsedList } from './parse';
 import { fit, score } from './solver';
@@ -81,35 +82,34 @@ const SHOWN_IDS = 3;
 
 /** The error for an external result that gives none of the common points. */
 function noMatch(ext: ExternalInput): ProcrustesError {
-  const ids = ext.list.points.map((p) => p.id ?? '');
+  const ids = ext.list.ids ?? [];
   const shown = ids.slice(0, SHOWN_IDS).join(', ') + (ids.length > SHOWN_IDS ? ', …' : '');
   return ext.list.hasIds
-    ? new ProcrustesError('external_no_match', { name: ext.name, count: ids.length, ids: shown })
-    : new ProcrustesError('external_no_rows', { name: ext.name, count: ids.length });
+    ? new ProcrustesError('external_no_match', { name: ext.name, count: ext.list.count, ids: shown })
+    : new ProcrustesError('external_no_rows', { name: ext.name, count: ext.list.count });
 }
 
 /** Scores an external result; it pairs by ID when it has IDs, by B's row order otherwise. */
 function external(ext: ExternalInput, a: ParsedList, pairing: Pairing, weights: number[]): MethodResult {
-  const n = pairing.pairs.length;
-  const byId = new Map(ext.list.points.map((p, i) => [p.id, i]));
-  const index = pairing.pairs.map((p) => (ext.list.hasIds ? byId.get(p.id) : p.b < ext.list.points.length ? p.b : undefined));
+  const n = pairing.count;
+  const list = ext.list;
+  const byId = new Map<string, number>();
+  list.ids?.forEach((id, i) => byId.set(id, i));
+  const index = Array.from({ length: n }, (_, i) => (list.ids ? byId.get(packedAt(pairing.ids, i)) : pairing.b[i] < list.count ? pairing.b[i] : undefined));
   const residuals = new Float64Array(3 * n).fill(NaN);
   const chosen = index.flatMap((j, i) => (j !== undefined && weights[i] > 0 ? [i] : []));
   try {
     if (index.every((j) => j === undefined)) throw noMatch(ext);
     if (chosen.length === 0) throw new ProcrustesError('external_none_in_fit', { name: ext.name });
-    const moved = coordinates(ext.list, chosen.map((i) => index[i] as number));
-    const s = score(moved, coordinates(a, chosen.map((i) => pairing.pairs[i].a)));
+    const moved = coordinates(list, chosen.map((i) => index[i] as number));
+    const s = score(moved, coordinates(a, chosen.map((i) => pairing.a[i])));
     chosen.forEach((i, k) => residuals.set(s.residuals.subarray(3 * k, 3 * k + 3), 3 * i));
     // Points out of the fit are still scored for the residual columns, not for the statistics.
-    pairing.pairs.forEach((p, i) => {
-      const j = index[i];
+    index.forEach((j, i) => {
       if (j === undefined || weights[i] > 0) return;
-      const q = ext.list.points[j].xyz;
-      const r = a.points[p.a].xyz;
-      residuals.set([q[0] - r[0], q[1] - r[1], q[2] - r[2]], 3 * i);
+      for (let k = 0; k < 3; k++) residuals[3 * i + k] = list.xyz[3 * j + k] - a.xyz[3 * pairing.a[i] + k];
     });
-    const missing = pairing.pairs.flatMap((p, i) => (index[i] === undefined ? [p.id] : []));
+    const missing = index.flatMap((j, i) => (j === undefined ? [packedAt(pairing.ids, i)] : []));
     return { kind: 'external', name: ext.name, stats: s.stats, error: null, residuals, transform: null, missing };
   } catch (e) {
     return failed('external', ext.name, n, e);
@@ -122,8 +122,8 @@ function external(ext: ExternalInput, a: ParsedList, pairing: Pairing, weights: 
  * with the same statistics; `best` names the smallest value of each figure.
  */
 export function compareMethods(a: ParsedList, b: ParsedList, pairing: Pairing, options: CompareOptions): Comparison {
-  const ca = coordinates(a, pairing.pairs.map((p) => p.a));
-  const cb = coordinates(b, pairing.pairs.map((p) => p.b));
+  const ca = coordinates(a, pairing.a);
+  const cb = coordinates(b, pairing.b);
   const models: Model[] = [{ kind: 'similarity' }, { kind: 'rigid' }];
   if (options.fixedScale !== undefined) models.push({ kind: 'fixed_scale', scale: options.fixedScale });
   const methods = [

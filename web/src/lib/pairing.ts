@@ -1,15 +1,21 @@
-// Common points of two lists (A: the target frame, B: the frame measured in).
+// Common points of two lists (A: the target frame, B: the frame measured in), as columns: a
+// million pairs are a few arrays, which cross a worker boundary cheaply.
 import { ProcrustesError } from './errors';
+import { pack, type PackedStrings } from './packed';
 import type { ParsedList } from './parse';
 
 export interface Pairing {
   byId: boolean;
-  /** Common points: index into list A and list B, and the ID (the 1-based row number when pairing by order). */
-  pairs: { id: string; a: number; b: number }[];
+  count: number;
+  /** Each common point's ID (the 1-based row number when pairing by order). */
+  ids: PackedStrings;
+  /** Index of each common point in list A and in list B. */
+  a: Uint32Array;
+  b: Uint32Array;
   /** IDs (or row numbers) in A without a partner. */
-  onlyA: string[];
-  /** Points only in B: still transformed as "other points". */
-  onlyB: { id: string; b: number }[];
+  onlyA: PackedStrings;
+  /** Points only in B, still transformed as "other points": their IDs and indices in B. */
+  onlyB: { ids: PackedStrings; b: Uint32Array };
 }
 
 /**
@@ -18,47 +24,76 @@ export interface Pairing {
  * parsePoints has already trimmed them and rejected duplicates.
  */
 export function pairPoints(a: ParsedList, b: ParsedList): Pairing {
-  return a.hasIds && b.hasIds ? pairById(a, b) : pairByOrder(a.points.length, b.points.length);
+  return a.ids && b.ids ? pairById(a.ids, b.ids) : pairByOrder(a.count, b.count);
 }
 
-function pairById(a: ParsedList, b: ParsedList): Pairing {
-  const idsA = a.points.map((p) => p.id as string);
-  const idsB = b.points.map((p) => p.id as string);
-  const inB = new Map(idsB.map((id, j) => [id, j]));
-  const pairs = idsA.flatMap((id, i) => {
+function pairById(idsA: string[], idsB: string[]): Pairing {
+  const inB = new Map<string, number>();
+  idsB.forEach((id, j) => inB.set(id, j));
+  const ia: number[] = [];
+  const ib: number[] = [];
+  const ids: string[] = [];
+  const onlyA: string[] = [];
+  const paired = new Uint8Array(idsB.length);
+  idsA.forEach((id, i) => {
     const j = inB.get(id);
-    return j === undefined ? [] : [{ id, a: i, b: j }];
+    if (j === undefined) {
+      onlyA.push(id);
+      return;
+    }
+    ia.push(i);
+    ib.push(j);
+    ids.push(id);
+    paired[j] = 1;
   });
-  if (pairs.length === 0) {
+  if (ids.length === 0) {
     // Usually the same names written differently; say so if the case is all that differs.
     const upperB = new Set(idsB.map((id) => id.toUpperCase()));
     const ignoringCase = idsA.filter((id) => upperB.has(id.toUpperCase())).length;
     throw new ProcrustesError('no_common_points', { countA: idsA.length, countB: idsB.length, ignoringCase });
   }
-  const paired = new Set(pairs.map((p) => p.b));
+  const onlyB: number[] = [];
+  paired.forEach((p, j) => {
+    if (!p) onlyB.push(j);
+  });
   return {
     byId: true,
-    pairs,
-    onlyA: idsA.filter((id) => !inB.has(id)),
-    onlyB: idsB.flatMap((id, j) => (paired.has(j) ? [] : [{ id, b: j }])),
+    count: ids.length,
+    ids: pack(ids),
+    a: Uint32Array.from(ia),
+    b: Uint32Array.from(ib),
+    onlyA: pack(onlyA),
+    onlyB: { ids: pack(onlyB.map((j) => idsB[j])), b: Uint32Array.from(onlyB) },
   };
 }
 
 function pairByOrder(countA: number, countB: number): Pairing {
   const n = Math.min(countA, countB);
-  const rows = (from: number, to: number) => Array.from({ length: Math.max(0, to - from) }, (_, k) => from + k);
-  const row = (i: number) => String(i + 1);
-  return {
-    byId: false,
-    pairs: rows(0, n).map((i) => ({ id: row(i), a: i, b: i })),
-    onlyA: rows(n, countA).map(row),
-    onlyB: rows(n, countB).map((j) => ({ id: row(j), b: j })),
-  };
+  const range = (from: number, to: number) => Uint32Array.from({ length: Math.max(0, to - from) }, (_, k) => from + k);
+  const names = (rows: Uint32Array) => pack(Array.from(rows, (i) => String(i + 1)));
+  const common = range(0, n);
+  const onlyB = range(n, countB);
+  return { byId: false, count: n, ids: names(common), a: common, b: common, onlyA: names(range(n, countA)), onlyB: { ids: names(onlyB), b: onlyB } };
 }
 
 /** Flat x, y, z of the chosen points, in the order given. */
-export function coordinates(list: ParsedList, indices: number[]): Float64Array {
+export function coordinates(list: ParsedList, indices: ArrayLike<number>): Float64Array {
   const out = new Float64Array(3 * indices.length);
-  indices.forEach((i, k) => out.set(list.points[i].xyz, 3 * k));
+  const xyz = list.xyz;
+  for (let k = 0; k < indices.length; k++) {
+    const i = 3 * indices[k];
+    out[3 * k] = xyz[i];
+    out[3 * k + 1] = xyz[i + 1];
+    out[3 * k + 2] = xyz[i + 2];
+  }
+  return out;
+}
+
+/** The per-point columns of the chosen points, in the order given (σ likewise, where present). */
+export function sigmas(list: ParsedList, indices: ArrayLike<number>): Float64Array | null {
+  if (!list.sigma) return null;
+  const s = list.sigma;
+  const out = new Float64Array(3 * indices.length);
+  for (let k = 0; k < indices.length; k++) out.set(s.subarray(3 * indices[k], 3 * indices[k] + 3), 3 * k);
   return out;
 }

@@ -10,22 +10,23 @@ export { parseNumber } from './number';
 
 export type Separator = 'comma' | 'semicolon' | 'tab' | 'space';
 
-export interface ParsedPoint {
-  id: string | null;
-  xyz: [number, number, number];
-  line: number;
-  /** σx, σy, σz in the list's length unit, when the list has σ columns; otherwise null. */
-  sigma: [number, number, number] | null;
-}
-
 /** An observation that does not stop the parse; its message is the catalogue's `warning.<code>`. */
 export interface ParseNote {
   code: string;
   details: ErrorDetails;
 }
 
+/** A point list as columns, so that a million points are a few arrays rather than a million objects. */
 export interface ParsedList {
-  points: ParsedPoint[];
+  count: number;
+  /** The IDs in list order, or null when the list has none (it is then paired by row order). */
+  ids: string[] | null;
+  /** x, y, z of each point in turn. */
+  xyz: Float64Array;
+  /** The physical line (1-based) of each point. */
+  lines: Uint32Array;
+  /** σx, σy, σz of each point in the list's length unit, when the list has σ columns. */
+  sigma: Float64Array | null;
   hasIds: boolean;
   /** Whether the header names σx, σy and σz columns with values (every point then has `sigma`). */
   hasSigma: boolean;
@@ -41,6 +42,15 @@ export interface ParsedList {
    * invisible character, so it pairs only with one that holds it too).
    */
   notes: ParseNote[];
+}
+
+/** What the page shows of a list: everything but the per-point columns, which stay in the engine. */
+export type ListSummary = Omit<ParsedList, 'ids' | 'xyz' | 'lines' | 'sigma'>;
+
+export function summarise(list: ParsedList): ListSummary {
+  const { ids, xyz, lines, sigma, ...summary } = list;
+  void ids, xyz, lines, sigma;
+  return summary;
 }
 
 /** A data line (not blank, not a comment) split into trimmed fields. */
@@ -254,10 +264,14 @@ export function parsePoints(text: string): ParsedList {
   const { xyz, id, sigma } = layout(header, data, numbers, separator);
   const ids = id === null ? null : readIds(data, id);
   const sigmaLine = sigma === null ? undefined : data.find((r) => sigma.some((c) => r.fields[c] !== ''))?.line;
-  const points = data.map(({ line, fields }, i): ParsedPoint => {
-    const [x, y, z] = xyz.map((c) => numbers.read(fields[c], line, c + 1));
-    const s = sigma === null || sigmaLine === undefined ? null : readSigma(fields, sigma, line, sigmaLine, numbers);
-    return { id: ids?.[i] ?? null, xyz: [x, y, z], line, sigma: s };
+  const n = data.length;
+  const coords = new Float64Array(3 * n);
+  const lines = new Uint32Array(n);
+  const sigmas = sigma === null || sigmaLine === undefined ? null : new Float64Array(3 * n);
+  data.forEach(({ line, fields }, i) => {
+    for (let k = 0; k < 3; k++) coords[3 * i + k] = numbers.read(fields[xyz[k]], line, xyz[k] + 1);
+    if (sigmas) sigmas.set(readSigma(fields, sigma as number[], line, sigmaLine as number, numbers), 3 * i);
+    lines[i] = line;
   });
   const notes: ParseNote[] = [];
   if (header === null && separator === 'comma' && id === 0 && xyz[0] === 1) {
@@ -265,13 +279,17 @@ export function parsePoints(text: string): ParsedList {
     const text = data.every((r) => groupedNumber(r.fields.slice(0, 2)) !== null) ? groupedNumber(data[0].fields) : null;
     if (text !== null) notes.push({ code: 'thousands_separator', details: { line: data[0].line, text } });
   }
-  const hidden = points.find((p) => p.id !== null && INVISIBLE.test(p.id));
-  if (hidden) {
-    const char = describeChar((INVISIBLE.exec(hidden.id as string) as RegExpExecArray)[0]);
-    notes.push({ code: 'id_invisible', details: { line: hidden.line, id: hidden.id, char } });
+  const hidden = ids?.findIndex((v) => INVISIBLE.test(v)) ?? -1;
+  if (ids && hidden >= 0) {
+    const char = describeChar((INVISIBLE.exec(ids[hidden]) as RegExpExecArray)[0]);
+    notes.push({ code: 'id_invisible', details: { line: lines[hidden], id: ids[hidden], char } });
   }
   return {
-    points,
+    count: n,
+    ids,
+    xyz: coords,
+    lines,
+    sigma: sigmas,
     hasIds: ids !== null,
     hasSigma: sigmaLine !== undefined,
     header: header?.fields ?? null,

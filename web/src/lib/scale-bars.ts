@@ -61,7 +61,8 @@ function externalLengths(bars: Bar[], ext: ExternalInput): { lengths: Float64Arr
   if (bars.some((b) => b.endIds === undefined)) {
     return { lengths, reason: new ProcrustesError('bar_ends_unnamed', { name: ext.name }) };
   }
-  const byId = new Map(ext.list.points.map((p) => [p.id, p.xyz]));
+  const xyz = ext.list.xyz;
+  const byId = new Map((ext.list.ids ?? []).map((id, i): [string, [number, number, number]] => [id, [xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]]]));
   const missing: string[] = [];
   bars.forEach((bar, i) => {
     const ends = (bar.endIds as [string, string]).map((id) => {
