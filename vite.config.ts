@@ -1,8 +1,23 @@
 // Builds the calculator twice: the usual multi-file site, and (mode "single") one
 // self-contained HTML file with the wasm, JS and CSS inlined.
 import { readFileSync } from 'node:fs';
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
+
+/**
+ * Wraps each self-contained entry script in a named function, so that the running script can
+ * hand its own text to a Blob and start itself as the engine's module worker (engine/bridge.ts):
+ * one file serves page and worker, from file:// too, and the wasm is not inlined twice.
+ */
+export const selfWorker: Plugin = {
+  name: 'self-worker',
+  generateBundle(_options, bundle) {
+    for (const chunk of Object.values(bundle)) {
+      if (chunk.type !== 'chunk' || !chunk.isEntry || chunk.imports.length > 0 || chunk.exports.length > 0) continue;
+      chunk.code = `(function __procrustesBundle(){\n${chunk.code}\n})();\n`;
+    }
+  },
+};
 
 export default defineConfig(({ mode }) => {
   const single = mode === 'single';
@@ -12,7 +27,7 @@ export default defineConfig(({ mode }) => {
     root: 'web',
     base: './',
     assetsInclude: ['**/*.wasm', '**/*.deflate'],
-    plugins: single ? [viteSingleFile({ removeViteModuleLoader: true })] : [],
+    plugins: single ? [selfWorker, viteSingleFile({ removeViteModuleLoader: true })] : [selfWorker],
     build: {
       outDir: single ? 'dist/single' : 'dist/app',
       emptyOutDir: true,

@@ -1,5 +1,6 @@
 // Entry point of the calculator page.
 import './styles.css';
+import { serveIfWorker } from './engine/worker';
 import { App } from './app/app';
 import { startAudit } from './i18n/i18n';
 import { guardedStorage } from './state/persistence';
@@ -13,7 +14,8 @@ if (new URLSearchParams(location.search).get('audit') === 'i18n') {
   (window as unknown as { __i18nAudit: Set<string> }).__i18nAudit = startAudit();
 }
 
-const root = document.getElementById('app');
+// The same script is the engine's worker (see engine/bridge.ts); there it serves and stops here.
+const root = serveIfWorker() ? null : document.getElementById('app');
 if (root) {
   // A share link is opened once, beside any stored work; dropping the fragment then keeps a
   // reload from opening it again over the user's later edits.

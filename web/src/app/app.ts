@@ -2,10 +2,10 @@
 // Every change (typing, a click, a file, a link, another tab) goes through update() or replace();
 // the state is saved through the guarded Persistence, the engine recomputes what changed, and the
 // sections redraw what depends on it.
-import { createEngine, type Result } from '../engine/pipeline';
+import { connectEngine, type EngineClient, type Progress } from '../engine/bridge';
+import type { Result } from '../engine/pipeline';
 import { detectLang, isLang, langTag, translator, type Lang, type T } from '../i18n/i18n';
 import { decodeFile } from '../lib/decode';
-import { inputHash } from './exports';
 import { exampleState } from './example';
 import { pageSections } from './layout';
 import { commands, type Commands } from './commands';
@@ -37,16 +37,27 @@ export interface AppEnv {
   link?: string;
   /** Called after every computation. */
   onResult?: (result: Result) => void;
+  /** false: the pipeline on the page thread even where a worker could run (tests, scripting). */
+  worker?: boolean;
 }
 
-/** Total text above which a recomputation first shows a busy note, so the page never looks dead. */
-const BUSY_CHARS = 2_000_000;
+/** A run still going after this long shows the progress bar with Cancel. */
+const PROGRESS_DELAY_MS = 150;
+
+/** What the views show before the first result arrives. */
+function noResult(): Result {
+  const fields = { fixedScale: null, tolerance: null, barNominal: null, barUncertainty: null };
+  return { frames: [], pairing: null, fit: null, order: null, externals: [], comparison: null, bars: null, others: null, fields, tolerance: 0, rigorousError: null, verdict: null, inputHash: '' };
+}
 
 export class App {
   private state: AppState;
   private revision = 0;
-  private readonly engine = createEngine();
-  private result: Result;
+  private readonly engine: EngineClient;
+  private result: Result = noResult();
+  /** The run under way, once it has taken long enough to show; null when idle. */
+  private progress: Progress | null = null;
+  private computing = 0;
   private readonly persistence: Persistence;
   private lang: Lang;
   private t: T;
@@ -57,12 +68,12 @@ export class App {
   private readonly commands: Commands;
   private frame = 0;
   private saveTimer: ReturnType<typeof setTimeout> | null = null;
-  private busy = false;
 
   constructor(
     private root: HTMLElement,
     private env: AppEnv,
   ) {
+    this.engine = connectEngine({ worker: env.worker });
     this.persistence = new Persistence({ local: env.storage?.local ?? null, session: env.storage?.session ?? null, memoryOnly: !env.storage, now: env.now });
     const stored = this.persistence.language();
     this.lang = isLang(stored) ? stored : detectLang(env.languages);
@@ -73,6 +84,8 @@ export class App {
     if (this.persistence.status.kind === 'unavailable') this.notices.push({ kind: 'persist', status: this.persistence.status });
     this.state = loaded.state ?? env.initial?.() ?? exampleState(this.t);
     if (env.initialNotice) this.notices.push({ kind: 'state-error', error: env.initialNotice });
+    const mode = this.engine.mode;
+    if (mode.kind === 'page' && mode.reason !== 'unsupported') this.notices.push({ kind: 'no-worker' });
     if (env.link) this.openLink(env.link, loaded.state);
     this.act = this.actions();
     this.commands = commands({
@@ -84,8 +97,8 @@ export class App {
       note: (text) => this.setNote(text),
       notice: (n) => this.addNotice(n),
       replace: (s) => this.replace(s),
+      exportText: (kind, meta) => this.engine.exportText(kind, meta),
     });
-    this.result = this.engine(this.state);
     this.sections = new Sections(root, pageSections());
     this.render();
     if (!env.embedded && env.storage?.local) {
@@ -172,6 +185,14 @@ export class App {
         this.schedule();
       },
       download: (kind) => this.commands.download(kind),
+      cancel: () => {
+        this.engine.cancel();
+        this.computing++;
+        this.progress = null;
+        this.result = { ...this.result, fit: { ok: false, error: { code: 'cancelled', details: {} } }, order: null, comparison: null, bars: null, others: null, verdict: null };
+        this.paint();
+      },
+      recompute: () => this.schedule(),
     };
   }
 
@@ -256,27 +277,50 @@ export class App {
     this.draw();
   }
 
-  private textSize(): number {
-    const s = this.state;
-    return s.frames.reduce((n, f) => n + f.text.length, 0) + s.otherPoints.length + s.externals.reduce((n, e) => n + e.text.length, 0);
+  private draw(): void {
+    // Sections that depend only on the state (the panes' texts, the options) draw at once.
+    this.paint();
+    void this.compute();
   }
 
-  private draw(): void {
-    // Large inputs: show that work is under way before the page thread is busy with it.
-    if (!this.busy && this.textSize() > BUSY_CHARS) {
-      this.busy = true;
-      this.notices = [...this.notices, { kind: 'busy' }];
+  /** Runs the engine on the current state; a newer run makes this one's answer moot. */
+  private async compute(): Promise<void> {
+    const run = ++this.computing;
+    const show = setTimeout(() => {
+      if (run !== this.computing) return;
+      this.progress ??= { stage: 'parse', done: 0, total: 1 };
       this.paint();
-      setTimeout(() => this.draw(), 30);
-      return;
+    }, PROGRESS_DELAY_MS);
+    try {
+      const result = await this.engine.run(this.state, (p) => {
+        if (run !== this.computing) return;
+        const shown = this.progress !== null;
+        this.progress = p;
+        if (shown) this.paintSoon();
+      });
+      if (result === null || run !== this.computing) return;
+      this.result = result;
+    } catch (e) {
+      // A bug in the engine: said in the results, the inputs stay as they are.
+      if (run !== this.computing) return;
+      this.result = { ...noResult(), fit: { ok: false, error: { code: 'internal', details: { message: String((e as Error).message ?? e) } } } };
+    } finally {
+      clearTimeout(show);
     }
-    this.result = this.engine(this.state);
-    if (this.busy) {
-      this.busy = false;
-      this.dropNotices((n) => n.kind === 'busy');
-    }
+    this.progress = null;
     this.paint();
     this.env.onResult?.(this.result);
+  }
+
+  private progressFrame = 0;
+
+  /** Progress repaints at most once a frame. */
+  private paintSoon(): void {
+    if (this.progressFrame) return;
+    this.progressFrame = requestAnimationFrame(() => {
+      this.progressFrame = 0;
+      this.paint();
+    });
   }
 
   private paint(): void {
@@ -289,12 +333,13 @@ export class App {
       revision: this.revision,
       notices: this.notices,
       note: this.note,
+      progress: this.progress,
       meta: () => this.meta(),
     });
   }
 
   private meta() {
-    return { version: this.env.version, created: this.now().toISOString(), inputHash: inputHash(this.state) };
+    return { version: this.env.version, created: this.now().toISOString(), inputHash: this.result.inputHash };
   }
 
   private now(): Date {

@@ -1,13 +1,12 @@
 // The toolbar's commands and the downloads: example, clear, session files, share links, exports.
 import type { Result } from '../engine/pipeline';
 import type { T } from '../i18n/i18n';
-import { coordinateDecimals, unitSlug } from '../lib/units';
 import { readSession, toSession } from '../state/session';
 import { encodeShare } from '../state/share';
 import { emptyState, type AppState } from '../state/state';
 import { copyText, download } from './dom';
 import { exampleState } from './example';
-import { othersCsv, residualCsv, resultJson } from './exports';
+import type { ExportKind } from '../engine/exports';
 import type { Notice } from './view';
 
 export interface CommandEnv {
@@ -18,6 +17,8 @@ export interface CommandEnv {
   now(): Date;
   note(text: string): void;
   notice(n: Notice): void;
+  /** An export's text, built where the result lives. */
+  exportText(kind: ExportKind, meta: { tool: string; version: string; created: string }): Promise<string | null>;
   replace(s: AppState): void;
 }
 
@@ -27,7 +28,7 @@ export interface Commands {
   saveSession(): void;
   openSession(file: File): void;
   share(): void;
-  download(kind: 'residuals' | 'result' | 'others'): void;
+  download(kind: ExportKind): void;
 }
 
 const hasWork = (s: AppState) => s.frames.some((f) => f.text.trim() !== '');
@@ -67,15 +68,12 @@ export function commands(env: CommandEnv): Commands {
       void copyText(link).then(() => env.note(env.t()('toolbar.shareCopied')));
     },
     download(kind) {
-      const state = env.state();
-      const r = env.result();
-      if (kind === 'others') {
-        if (r.others?.ok) download(`points-in-A-${stamp()}.csv`, othersCsv(r.others.value, coordinateDecimals(state.inputUnit) + 2), 'text/csv');
-        return;
-      }
-      if (!r.fit?.ok || !r.pairing?.ok) return;
-      if (kind === 'residuals') download(`residuals-${stamp()}.csv`, residualCsv(r.fit.value.rows, unitSlug(state.residualUnit), state.decimals + 2), 'text/csv');
-      else download(`result-${stamp()}.json`, resultJson(state, r.fit.value, r.pairing.value, { tool: 'procrustes-calculator', ...env.meta() }, r.verdict), 'application/json');
+      const meta = env.meta();
+      void env.exportText(kind, { tool: 'procrustes-calculator', version: meta.version, created: meta.created }).then((text) => {
+        if (text === null) return;
+        const [name, type] = { residuals: ['residuals', 'text/csv'], result: ['result', 'application/json'], others: ['points-in-A', 'text/csv'] }[kind];
+        download(`${name}-${stamp()}.${kind === 'result' ? 'json' : 'csv'}`, text, type);
+      });
     },
   };
 }

@@ -11,6 +11,7 @@ import { footer, header, toolbarNote } from './views/header';
 import { notices } from './views/notices';
 import { options } from './views/options';
 import { others } from './views/others';
+import { progress } from './views/progress';
 import { pane } from './views/pane';
 import { reportAppendix, reportHeader } from './views/report';
 import { residuals } from './views/residuals';
@@ -25,14 +26,9 @@ const chart: Section = {
     const el = h('section', { class: 'charts', attrs: { 'aria-label': c.t('chart.title') } });
     const fit = c.result.fit;
     if (!fit?.ok || !c.result.pairing?.ok) return el;
-    const rows = fit.value.rows;
-    const data: ChartData = {
-      ids: rows.map((r) => r.id),
-      dx: Float64Array.from(rows, (r) => r.dx),
-      dy: Float64Array.from(rows, (r) => r.dy),
-      dz: Float64Array.from(rows, (r) => r.dz),
-      inFit: rows.map((r) => r.inFit),
-    };
+    // The residual table's own columns, not copied.
+    const r = fit.value.residuals;
+    const data: ChartData = { ids: r.ids, dx: r.dx, dy: r.dy, dz: r.dz, flags: r.flags };
     const unit = c.t(`units.${unitSlug(c.state.residualUnit)}`);
     el.append(errorChart(c.t, data, { title: h('span', {}, c.t('chart.title')), unit, tolerance: c.result.tolerance, decimals: c.state.decimals, range: chartRange([data], c.result.tolerance) }));
     return el;
@@ -44,6 +40,7 @@ export function pageSections(): Section[] {
     header,
     toolbarNote,
     notices,
+    progress,
     group(
       (c) => [c.lang],
       () => h('main', {}),

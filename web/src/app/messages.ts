@@ -1,7 +1,7 @@
 // Failures and solver warnings in the interface's language, with 0-based point indices shown as
 // the user's point IDs. The UI catalogue extends the library's, so app-level codes (sessions,
 // share links, fields) and library codes are written the same way.
-import { figures } from '../lib/messages';
+import { figures, type PointNames } from '../lib/messages';
 import type { Warning } from '../lib/types';
 import type { MessageKey, T } from '../i18n/i18n';
 import { en } from '../i18n/en';
@@ -25,7 +25,7 @@ const FIELD_LABELS: Record<string, MessageKey> = {
 const PARAMETER_SYMBOLS: Record<string, string> = { tx: 'tx', ty: 'ty', tz: 'tz', ex: 'εX', ey: 'εY', ez: 'εZ', s: 'S' };
 
 /** The user-facing text of a failure; `ids` maps point indices to names. */
-export function errorText(t: T, e: Failure, ids: readonly string[] = []): string {
+export function errorText(t: T, e: Failure, ids: PointNames = []): string {
   const key = `error.${e.code}`;
   if (!known(key)) return t('error.internal', { message: e.code });
   const f = figures(e.details, ids);
@@ -35,7 +35,7 @@ export function errorText(t: T, e: Failure, ids: readonly string[] = []): string
   return t(key, f);
 }
 
-export function warningText(t: T, w: Warning | Failure, ids: readonly string[] = []): string {
+export function warningText(t: T, w: Warning | Failure, ids: PointNames = []): string {
   const details = 'details' in w ? w.details : Object.fromEntries(Object.entries(w).filter(([k]) => k !== 'code' && k !== 'message'));
   const key = `warning.${w.code}`;
   return t(known(key) ? key : 'warning.other', figures(details as Failure['details'], ids));

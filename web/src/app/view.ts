@@ -2,6 +2,8 @@
 // and is rebuilt only when one of those changed. Controls the user types into are rebuilt only
 // when their text is replaced from outside (revision), so the caret stays where it is; a rebuilt
 // section gives focus (and the selection) back to the control that had it.
+import type { Progress } from '../engine/bridge';
+import type { ExportKind } from '../engine/exports';
 import type { Result } from '../engine/pipeline';
 import type { Lang, T } from '../i18n/i18n';
 import type { PersistStatus } from '../state/persistence';
@@ -18,7 +20,7 @@ export type Notice =
   | { kind: 'session-error'; error: Failure; file: string }
   | { kind: 'file-error'; error: Failure; file: string; target: string }
   | { kind: 'state-error'; error: Failure }
-  | { kind: 'busy' };
+  | { kind: 'no-worker' };
 
 export interface Actions {
   /** A user edit: merged into the state, saved, recomputed. */
@@ -40,7 +42,11 @@ export interface Actions {
   returnToMain(): void;
   makeMain(): void;
   dismiss(notice: Notice): void;
-  download(kind: 'residuals' | 'result' | 'others'): void;
+  download(kind: ExportKind): void;
+  /** Stops the computation under way. */
+  cancel(): void;
+  /** Computes again (after a Cancel). */
+  recompute(): void;
 }
 
 export interface Ctx {
@@ -54,6 +60,8 @@ export interface Ctx {
   notices: Notice[];
   /** A short confirmation under the toolbar ("Share link copied."). */
   note: string;
+  /** The computation under way, once it has run long enough to show; null when idle. */
+  progress: Progress | null;
   /** Version, time and input hash for reports and exports (computed when asked). */
   meta(): { version: string; created: string; inputHash: string };
 }

@@ -1,5 +1,6 @@
 // The `result` event's detail: the fit report as plain data (arrays, not typed arrays) plus the
 // common points' IDs, a copy, so a listener cannot change what the calculator shows or exports.
+import { unpack } from '../lib/packed';
 import type { Pairing } from '../lib/pairing';
 import type { FitReport } from '../lib/types';
 import type { Solved } from '../engine/pipeline';
@@ -17,6 +18,6 @@ export function resultDetail(solved: Solved, pairing: Pairing): ResultDetail {
     residuals: Array.from(r.residuals),
     distances: Array.from(r.distances),
     leaveOneOut: r.leaveOneOut && Array.from(r.leaveOneOut),
-    ids: pairing.pairs.map((p) => p.id),
+    ids: unpack(pairing.ids),
   });
 }

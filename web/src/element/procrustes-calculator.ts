@@ -7,6 +7,7 @@ import embedCss from '../embed/embed.css?inline';
 import { App } from '../app/app';
 import { resultDetail, type ResultDetail } from './detail';
 import { initialState } from './options';
+import { serveIfWorker } from '../engine/worker';
 
 declare const __APP_VERSION__: string;
 
@@ -23,6 +24,8 @@ function styles(): CSSStyleSheet {
   return sheet;
 }
 
+// Defined on pages only: the same script is the engine's worker, which has no HTMLElement.
+function define(): void {
 class ProcrustesCalculator extends HTMLElement {
   #started = false;
   #result: ResultDetail | null = null;
@@ -66,3 +69,6 @@ class ProcrustesCalculator extends HTMLElement {
 
 // A wiki may load the script twice; the first definition stays.
 if (!customElements.get(TAG)) customElements.define(TAG, ProcrustesCalculator);
+}
+
+if (!serveIfWorker()) define();

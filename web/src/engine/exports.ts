@@ -1,42 +1,54 @@
 // Exports: the residual table as CSV and the result as JSON (schema in docs/result-schema.md),
 // every number to 17 significant digits so scripts get exactly what the solver computed.
-import type { MovedPoint, ResidualRow, Solved } from '../engine/pipeline';
-import type { Rigorous } from '../engine/rigorous';
-import type { Verdict } from '../engine/verdict';
+// Built where the result lives (in the worker for large inputs), from the columns.
+import type { MovedPoints, Result, Solved } from './pipeline';
+import type { Rigorous } from './rigorous';
+import type { Verdict } from './verdict';
+import { IN_FIT, REJECTED, type Residuals } from './residuals';
 import { csvRow } from '../lib/csv';
 import { fixed, full } from '../lib/format';
+import { packedAt, unpack } from '../lib/packed';
 import type { Pairing } from '../lib/pairing';
 import type { FitReport, Statistics, TransformReport } from '../lib/types';
 import type { AppState } from '../state/state';
+import { coordinateDecimals, unitSlug } from '../lib/units';
 
 export const RESULT_SCHEMA = 'procrustes-result';
 /** 2: the rigorous adjustment, its tests and the verdict. */
 export const RESULT_VERSION = 2;
 
 /** Points carried into A, as CSV. */
-export function othersCsv(points: MovedPoint[], decimals: number): string {
+export function othersCsv(points: MovedPoints, decimals: number): string {
   // σ columns only where the adjustment gave them.
-  const withSigma = points.some((p) => Number.isFinite(p.sigma[0]));
-  const rows = points.map((p) => csvRow([p.id, ...p.xyz.map((c) => fixed(c, decimals)), ...(withSigma ? p.sigma.map((c) => fixed(c, decimals)) : [])]));
-  return [withSigma ? 'id,x,y,z,sx,sy,sz' : 'id,x,y,z', ...rows].join('\n') + '\n';
+  const withSigma = points.count > 0 && Number.isFinite(points.sigma[0]);
+  const out = [withSigma ? 'id,x,y,z,sx,sy,sz' : 'id,x,y,z'];
+  const cells = (a: Float64Array, i: number) => [a[3 * i], a[3 * i + 1], a[3 * i + 2]].map((c) => fixed(c, decimals));
+  for (let i = 0; i < points.count; i++) {
+    out.push(csvRow([packedAt(points.ids, i), ...cells(points.xyz, i), ...(withSigma ? cells(points.sigma, i) : [])]));
+  }
+  return out.join('\n') + '\n';
 }
 
-export function residualCsv(rows: ResidualRow[], unit: string, decimals: number): string {
+/** The residual table as CSV, every point in pairing order. */
+export function residualCsv(r: Residuals, unit: string, decimals: number): string {
   const head = ['id', 'in_fit', `dx_${unit}`, `dy_${unit}`, `dz_${unit}`, `d_${unit}`, `loo_d_${unit}`, 'w_max', 't3_ratio', 'rejected', `mdb_${unit}`].join(',');
   const opt = (v: number, d: number) => (Number.isNaN(v) ? '' : fixed(v, d));
-  const body = rows.map((r) =>
-    csvRow([
-      r.id,
-      r.inFit ? '1' : '0',
-      ...[r.dx, r.dy, r.dz, r.d].map((v) => fixed(v, decimals)),
-      opt(r.loo, decimals),
-      opt(r.w, 3),
-      opt(r.test, 3),
-      Number.isNaN(r.test) ? '' : r.rejected ? '1' : '0',
-      opt(r.mdb, decimals),
-    ]),
-  );
-  return [head, ...body].join('\n') + '\n';
+  const out = [head];
+  for (let i = 0; i < r.count; i++) {
+    out.push(
+      csvRow([
+        packedAt(r.ids, i),
+        r.flags[i] & IN_FIT ? '1' : '0',
+        ...[r.dx[i], r.dy[i], r.dz[i], r.d[i]].map((v) => fixed(v, decimals)),
+        opt(r.loo[i], decimals),
+        opt(r.w[i], 3),
+        opt(r.test[i], 3),
+        Number.isNaN(r.test[i]) ? '' : r.flags[i] & REJECTED ? '1' : '0',
+        opt(r.mdb[i], decimals),
+      ]),
+    );
+  }
+  return out.join('\n') + '\n';
 }
 
 /** A value tree whose numbers are written with 17 significant digits. */
@@ -131,7 +143,7 @@ function pointTestJson(rig: Rigorous | null, i: number): Record<string, Json> {
 export function resultJson(state: AppState, solved: Solved, pairing: Pairing, meta: ResultMeta, verdict: Verdict | null = null): string {
   const r: FitReport = solved.report;
   const rig = solved.rigorous;
-  const ids = pairing.pairs.map((p) => p.id);
+  const ids = unpack(pairing.ids);
   const e = r.residuals;
   const doc: Json = {
     schema: RESULT_SCHEMA,
@@ -159,8 +171,8 @@ export function resultJson(state: AppState, solved: Solved, pairing: Pairing, me
       redundancy: r.redundancy,
       sigma0: r.sigma0,
     },
-    residuals: pairing.pairs.map((p, i) => ({
-      id: p.id,
+    residuals: ids.map((id, i) => ({
+      id,
       in_fit: r.inFit[i],
       dx: e[3 * i],
       dy: e[3 * i + 1],
@@ -171,36 +183,18 @@ export function resultJson(state: AppState, solved: Solved, pairing: Pairing, me
     })),
     adjustment: rig ? adjustmentJson(rig, state, ids) : null,
     verdict: verdict ? { passed: verdict.passed, rules: verdict.rules.map((x) => ({ code: x.code, passed: x.passed, value: x.value, limit: x.limit, point: x.point >= 0 ? ids[x.point] : null })) } : null,
-    unmatched: { a: pairing.onlyA, b: pairing.onlyB.map((p) => p.id) },
+    unmatched: { a: unpack(pairing.onlyA), b: unpack(pairing.onlyB.ids) },
     warnings: r.warnings.map((w) => ({ code: w.code, message: w.message })),
   };
   return stringify(doc) + '\n';
 }
 
-/** A short, stable hash of the inputs, to match a report to its data: FNV-1a over the UTF-16
- * code units in two 32-bit lanes with different primes, 12 hex digits. Cheap enough for every
- * redraw of large lists. */
-export function inputHash(state: AppState): string {
-  // Everything the result shown depends on: the lists, their uncertainties, the model, the held
-  // parameters and their centre, the test levels and the exclusions.
-  const text = JSON.stringify([
-    state.frames.map((f) => [f.text, f.uncertainty]),
-    state.inputUnit,
-    state.model,
-    state.fixedScale,
-    state.fixedScaleUnit,
-    [...state.excluded].sort(),
-    state.locks,
-    state.centre,
-    state.statistics,
-  ]);
-  let h1 = 0x811c9dc5;
-  let h2 = 0x050c5d1f;
-  for (let i = 0; i < text.length; i++) {
-    const c = text.charCodeAt(i);
-    h1 = Math.imul(h1 ^ c, 0x01000193);
-    h2 = Math.imul(h2 ^ c, 0x5bd1e995);
-  }
-  const hex = (h: number) => (h >>> 0).toString(16).padStart(8, '0');
-  return (hex(h1) + hex(h2)).slice(0, 12);
+export type ExportKind = 'residuals' | 'result' | 'others';
+
+/** The text of one export of `result`, or null when it has nothing to export. */
+export function exportText(kind: ExportKind, state: AppState, result: Result, meta: { tool: string; version: string; created: string }): string | null {
+  if (kind === 'others') return result.others?.ok ? othersCsv(result.others.value, coordinateDecimals(state.inputUnit) + 2) : null;
+  if (!result.fit?.ok || !result.pairing?.ok) return null;
+  if (kind === 'residuals') return residualCsv(result.fit.value.residuals, unitSlug(state.residualUnit), state.decimals + 2);
+  return resultJson(state, result.fit.value, result.pairing.value, { ...meta, inputHash: result.inputHash }, result.verdict);
 }

@@ -1,62 +1,57 @@
 // The pipeline: state → result, as plain data. Each stage is cached on its own inputs (parse per
 // text, pairing per parsed lists, fit per pairing, model and exclusions, ...), so a sort click or a
-// unit change reruns nothing, and unticking a point refits without reparsing. DOM-free.
+// unit change reruns nothing, and unticking a point refits without reparsing. The result holds
+// columns and summaries, never one object per point, so it crosses the worker boundary cheaply.
+// DOM-free; runs in the worker, or on the page thread where workers are forbidden.
 import { parseBars } from '../lib/bars';
 import { compareMethods, type Comparison, type ExternalInput } from '../lib/compare';
-import { coordinates, pairPoints, type Pairing } from '../lib/pairing';
-import { parsePoints, type ParsedList } from '../lib/parse';
+import { pack, type PackedStrings } from '../lib/packed';
+import { coordinates, pairPoints, sigmas, type Pairing } from '../lib/pairing';
+import { parsePoints, summarise, type ListSummary, type ParsedList } from '../lib/parse';
 import { checkBars, type BarCheck } from '../lib/scale-bars';
 import { applyTransform, fit } from '../lib/solver';
 import type { FitReport, Model, Statistics } from '../lib/types';
 import { lengthFactor, type ResidualUnit } from '../lib/units';
 import { attempt, failure, type Failure, type Outcome } from '../state/outcome';
 import type { AppState } from '../state/state';
-import { numberField, type Field } from './field';
-import { memoLast, memoText } from './memo';
-import { frameCovariances, rigorous, type Rigorous } from './rigorous';
 import { transformWithCovariance } from '../lib/adjust';
+import { numberField, type Field } from './field';
+import { inputHash } from './hash';
+import { memoLast, memoText } from './memo';
+import { OVER_TOLERANCE, REJECTED, emptyResiduals, sortOrder, type Residuals } from './residuals';
+import { frameCovariances, rigorous, type Rigorous } from './rigorous';
+import { noControl, type Control } from './control';
 import { verdictOf, type Verdict } from './verdict';
-
-/** One common point in the residual table, residuals in the residual unit. */
-export interface ResidualRow {
-  order: number;
-  id: string;
-  inFit: boolean;
-  dx: number;
-  dy: number;
-  dz: number;
-  d: number;
-  /** NaN where undefined or skipped. */
-  loo: number;
-  overTolerance: boolean;
-  /** The largest |w| of the point's three coordinates; NaN out of the fit or untested. */
-  w: number;
-  /** The 3-D outlier statistic over its critical value (> 1 is rejected); NaN where untested. */
-  test: number;
-  rejected: boolean;
-  /** The 3-D minimal detectable bias, in the residual unit. */
-  mdb: number;
-}
 
 export interface Solved {
   report: FitReport;
   /** The rigorous adjustment: its tests always, its transform where it is the one shown. */
   rigorous: Rigorous | null;
-  rows: ResidualRow[];
+  residuals: Residuals;
   /** Input unit → residual unit. */
   residualFactor: number;
   /** The row with the largest |d| among the points in the fit, or −1. */
   worst: number;
 }
 
-/** A point carried from B into A. */
-export interface MovedPoint {
-  id: string;
-  line: number;
-  xyz: [number, number, number];
+/** Points measured in B carried into A, as columns. */
+export interface MovedPoints {
+  count: number;
+  ids: PackedStrings;
+  /** The line of each point in its list. */
+  lines: Uint32Array;
+  xyz: Float64Array;
   /** 1σ in A from the transform's covariance and the point's own (input unit); NaN without one. */
-  sigma: [number, number, number];
+  sigma: Float64Array;
 }
+
+/** What the page shows of a list: its summary and its first points (for the printed appendix). */
+export interface FrameView extends ListSummary {
+  head: { ids: string[] | null; xyz: Float64Array };
+}
+
+/** Points of each list shown in the printed appendix; the exports hold every point. */
+export const APPENDIX_POINTS = 2000;
 
 /** The typed option fields, checked: null where the text is fine (or not needed). */
 export interface FieldChecks {
@@ -68,14 +63,16 @@ export interface FieldChecks {
 
 export interface Result {
   /** Parse outcome per frame; null for an empty pane. */
-  frames: (Outcome<ParsedList> | null)[];
+  frames: (Outcome<FrameView> | null)[];
   pairing: Outcome<Pairing> | null;
   fit: Outcome<Solved> | null;
+  /** The residual table's rows in the state's sort order (with or without a fit); null without pairs. */
+  order: Uint32Array | null;
   /** Parse outcome per external result; null for an empty one. */
-  externals: (Outcome<ParsedList> | null)[];
+  externals: (Outcome<FrameView> | null)[];
   comparison: Comparison | null;
   bars: Outcome<BarCheck> | null;
-  others: Outcome<MovedPoint[]> | null;
+  others: Outcome<MovedPoints> | null;
   fields: FieldChecks;
   /** The tolerance in the residual unit; 0 when off or invalid. */
   tolerance: number;
@@ -83,10 +80,9 @@ export interface Result {
   rigorousError: Failure | null;
   /** Pass or fail against the user's rules and the tests; null when no rule applies. */
   verdict: Verdict | null;
+  /** A short hash of everything the result depends on (reports and exports quote it). */
+  inputHash: string;
 }
-
-const parseCached = memoText((text: string): Outcome<ParsedList> | null => (text.trim() === '' ? null : attempt(() => parsePoints(text))));
-const barsCached = memoText((text: string) => attempt(() => parseBars(text)));
 
 /** The model the state asks for, or why its fixed scale is refused. */
 export function modelOf(state: Pick<AppState, 'model' | 'fixedScale' | 'fixedScaleUnit'>): Outcome<Model> {
@@ -98,32 +94,35 @@ export function modelOf(state: Pick<AppState, 'model' | 'fixedScale' | 'fixedSca
   return { ok: true, value: { kind: 'fixed_scale', scale: ppm ? 1 + f.value * 1e-6 : f.value } };
 }
 
-function rowsOf(report: FitReport, rig: Rigorous | null, pairing: Pairing, unit: { input: AppState['inputUnit']; residual: ResidualUnit }, tolerance: number): Solved {
-  const f = lengthFactor(unit.input, unit.residual);
+function frameView(list: ParsedList): FrameView {
+  const n = Math.min(list.count, APPENDIX_POINTS);
+  return { ...summarise(list), head: { ids: list.ids?.slice(0, n) ?? null, xyz: list.xyz.slice(0, 3 * n) } };
+}
+
+function residualsOf(report: FitReport, rig: Rigorous | null, pairing: Pairing, f: number, tolerance: number): Solved {
+  const n = pairing.count;
   const e = report.residuals;
   const tests = rig?.report.tests;
+  const r = emptyResiduals(pairing.ids, (i) => report.inFit[i]);
   let worst = -1;
-  const rows = pairing.pairs.map((p, i): ResidualRow => {
+  for (let i = 0; i < n; i++) {
     const d = report.distances[i] * f;
-    if (report.inFit[i] && (worst < 0 || d > report.distances[worst] * f)) worst = i;
-    return {
-      w: tests ? Math.max(...[0, 1, 2].map((k) => Math.abs(tests.w[3 * i + k]))) : NaN,
+    if (report.inFit[i] && (worst < 0 || d > r.d[worst])) worst = i;
+    r.dx[i] = e[3 * i] * f;
+    r.dy[i] = e[3 * i + 1] * f;
+    r.dz[i] = e[3 * i + 2] * f;
+    r.d[i] = d;
+    if (report.leaveOneOut) r.loo[i] = report.leaveOneOut[i] * f;
+    if (tolerance > 0 && d > tolerance) r.flags[i] |= OVER_TOLERANCE;
+    if (tests) {
+      r.w[i] = Math.max(Math.abs(tests.w[3 * i]), Math.abs(tests.w[3 * i + 1]), Math.abs(tests.w[3 * i + 2]));
       // Each point against its own critical value: one with fewer controlled directions has fewer dof.
-      test: tests ? tests.t3[i] / tests.t3Criticals[i] : NaN,
-      rejected: tests?.rejected[i] ?? false,
-      mdb: tests ? tests.mdb3[i] * f : NaN,
-      order: i,
-      id: p.id,
-      inFit: report.inFit[i],
-      dx: e[3 * i] * f,
-      dy: e[3 * i + 1] * f,
-      dz: e[3 * i + 2] * f,
-      d,
-      loo: report.leaveOneOut ? report.leaveOneOut[i] * f : NaN,
-      overTolerance: tolerance > 0 && d > tolerance,
-    };
-  });
-  return { report, rigorous: rig, rows, residualFactor: f, worst };
+      r.test[i] = tests.t3[i] / tests.t3Criticals[i];
+      r.mdb[i] = tests.mdb3[i] * f;
+      if (tests.rejected[i]) r.flags[i] |= REJECTED;
+    }
+  }
+  return { report, rigorous: rig, residuals: r, residualFactor: f, worst };
 }
 
 /** Residual statistics over the points of `mask` (the closed form's Statistics, from any residuals). */
@@ -180,49 +179,77 @@ function adjustedReport(r: Rigorous, closed: FitReport, a: Float64Array): FitRep
   };
 }
 
-/** Sets each moved point's σ in A: the transform's covariance and the point's own (σ columns of
- * its list, else frame B's uncertainty model; exact where there is none). */
-function withSigma(moved: MovedPoint[], rig: Rigorous, lists: ParsedList[], state: AppState): void {
+/** The points of `list` at `indices`, as a list of their own. */
+function subList(list: ParsedList, indices: Uint32Array): ParsedList {
+  return { ...list, count: indices.length, ids: list.ids ? Array.from(indices, (i) => (list.ids as string[])[i]) : null, xyz: coordinates(list, indices), lines: Uint32Array.from(indices, (i) => list.lines[i]), sigma: sigmas(list, indices) };
+}
+
+/** Points measured in B (B-only points of the common lists, then the "other points" pane)
+ * carried into A, with their σ in A where the adjustment gives one: the transform's covariance
+ * and the point's own (σ columns of its list, else frame B's uncertainty model). */
+function moveOthers(report: FitReport, rig: Rigorous | null, lists: ParsedList[], state: AppState): MovedPoints {
+  const count = lists.reduce((n, l) => n + l.count, 0);
+  const ids: string[] = [];
+  const lines = new Uint32Array(count);
+  const xyz = new Float64Array(3 * count);
+  const sigma = new Float64Array(3 * count).fill(NaN);
   let k = 0;
   for (const list of lists) {
-    if (list.points.length === 0) continue;
-    const all = list.points.map((_, i) => i);
-    const own = frameCovariances(state.frames[1].uncertainty, list, all, state.inputUnit, 'B');
-    const cov = own.ok && own.value !== 'unknown' ? own.value : null;
-    const out = transformWithCovariance(rig.report, coordinates(list, all), cov);
-    all.forEach((i) => {
-      const c = out.cov;
-      moved[k + i].sigma = [Math.sqrt(c[9 * i]), Math.sqrt(c[9 * i + 4]), Math.sqrt(c[9 * i + 8])];
-    });
-    k += list.points.length;
+    if (list.count === 0) continue;
+    xyz.set(applyTransform(report.transform, list.xyz), 3 * k);
+    lines.set(list.lines, k);
+    for (let i = 0; i < list.count; i++) ids.push(list.ids?.[i] ?? String(i + 1));
+    if (rig) {
+      const all = Uint32Array.from({ length: list.count }, (_, i) => i);
+      const own = frameCovariances(state.frames[1].uncertainty, list, all, state.inputUnit, 'B');
+      const cov = own.ok && own.value !== 'unknown' ? own.value : null;
+      const c = transformWithCovariance(rig.report, list.xyz, cov).cov;
+      for (let i = 0; i < list.count; i++) {
+        for (let j = 0; j < 3; j++) sigma[3 * (k + i) + j] = Math.sqrt(c[9 * i + 4 * j]);
+      }
+    }
+    k += list.count;
   }
+  return { count, ids: pack(ids), lines, xyz, sigma };
 }
 
-/** Points measured in B (B-only points of the common lists, then the "other points" pane),
- * carried into A. */
-export function transformOthers(report: FitReport, lists: ParsedList[]): MovedPoint[] {
-  return lists.flatMap((list) => {
-    if (list.points.length === 0) return [];
-    const moved = applyTransform(report.transform, coordinates(list, list.points.map((_, i) => i)));
-    return list.points.map((p, i): MovedPoint => ({ id: p.id ?? String(i + 1), line: p.line, xyz: [moved[3 * i], moved[3 * i + 1], moved[3 * i + 2]], sigma: [NaN, NaN, NaN] }));
-  });
-}
+/** Most points whose leave-one-out residual the fit computes in one call; above, it is
+ * computed after the first result, in chunks with progress. */
+const LOO_LIMIT = 0xffff_ffff;
 
-/** A pipeline with its own stage caches; call it with each new state. */
-export function createEngine(): (state: AppState) => Result {
+/** A pipeline with its own stage caches; call it with each new state. `control` reports progress
+ * and lets a newer request cancel this one between stages. */
+export function createEngine(): (state: AppState, control?: Control) => Promise<Result> {
+  const parseCached = memoText((text: string): Outcome<ParsedList> | null => (text.trim() === '' ? null : attempt(() => parsePoints(text))));
+  const barsCached = memoText((text: string) => attempt(() => parseBars(text)));
+  // One view per parsed list, kept while the list is: the page redraws a pane when its view changes.
+  const viewCache = new WeakMap<Outcome<ParsedList>, Outcome<FrameView>>();
+  const viewOf = (list: Outcome<ParsedList> | null): Outcome<FrameView> | null => {
+    if (!list) return null;
+    let v = viewCache.get(list);
+    if (!v) viewCache.set(list, (v = list.ok ? { ok: true, value: frameView(list.value) } : list));
+    return v;
+  };
   const pairing = memoLast((a: ParsedList, b: ParsedList) => attempt(() => pairPoints(a, b)));
   const fitted = memoLast((a: ParsedList, b: ParsedList, p: Pairing, model: Model, excludedKey: string) => {
     const excluded = new Set(excludedKey === '' ? [] : (JSON.parse(excludedKey) as string[]));
-    const weights = p.pairs.map((q) => (excluded.has(q.id) ? 0 : 1));
-    return attempt(() => fit(coordinates(a, p.pairs.map((q) => q.a)), coordinates(b, p.pairs.map((q) => q.b)), { model, weights }));
+    const ids = p.ids;
+    const weights = new Float64Array(p.count).fill(1);
+    if (excluded.size) for (let i = 0; i < p.count; i++) if (excluded.has(ids.text.slice(i === 0 ? 0 : ids.ends[i - 1], ids.ends[i]))) weights[i] = 0;
+    return attempt(() => fit(coordinates(a, p.a), coordinates(b, p.b), { model, weights, diagnosticsLimit: LOO_LIMIT }));
   });
-  // The outcome itself is cached, not only the rows: views redraw when `result.fit` changes.
+  // The outcome itself is cached, not only the columns: views redraw when `result.fit` changes.
   const solved = memoLast(
     (r: FitReport, rig: Rigorous | null, p: Pairing, input: AppState['inputUnit'], residual: ResidualUnit, tolerance: number): Outcome<Solved> => ({
       ok: true,
-      value: rowsOf(r, rig, p, { input, residual }, tolerance),
+      value: residualsOf(r, rig, p, lengthFactor(input, residual), tolerance),
     }),
   );
+  const unfitted = memoLast((p: Pairing, excludedKey: string) => {
+    const excluded = new Set(excludedKey === '' ? [] : (JSON.parse(excludedKey) as string[]));
+    return emptyResiduals(p.ids, (i) => !excluded.has(p.ids.text.slice(i === 0 ? 0 : p.ids.ends[i - 1], p.ids.ends[i])));
+  });
+  const sorted = memoLast((r: Residuals, column: AppState['sort']['column'], descending: boolean) => sortOrder(r, column, descending));
   const verdicts = memoLast((s: Solved | null, tolerance: number, meanError: string, barRatio: string, bars: BarCheck | null) =>
     s ? verdictOf(s, tolerance, meanError, barRatio, bars) : null,
   );
@@ -233,7 +260,7 @@ export function createEngine(): (state: AppState) => Result {
     void key;
     const r = rigorous({ a, b, pairing: p, model, inFit: closed.inFit, state: current });
     if (!r.ok || !r.value.primary) return { rig: r, report: closed };
-    return { rig: r, report: adjustedReport(r.value, closed, coordinates(a, p.pairs.map((q) => q.a))) };
+    return { rig: r, report: adjustedReport(r.value, closed, coordinates(a, p.a)) };
   });
   const adjustKey = (s: AppState) => JSON.stringify([s.frames.map((f) => f.uncertainty), s.locks, s.centre, s.statistics, s.inputUnit]);
   // Whether the user asked for the rigorous result (σ, locks or snooping), so that its failure is
@@ -251,17 +278,13 @@ export function createEngine(): (state: AppState) => Result {
     const uv = u.value ?? NaN;
     return attempt(() => checkBars(list.value, nominal.value as number, uv, c.methods, externals));
   });
-  const others = memoLast((r: FitReport, rig: Rigorous | null, b: ParsedList, p: Pairing, text: Outcome<ParsedList> | null, key: string): Outcome<MovedPoint[]> | null => {
+  const others = memoLast((r: FitReport, rig: Rigorous | null, b: ParsedList, p: Pairing, text: Outcome<ParsedList> | null, key: string): Outcome<MovedPoints> | null => {
     void key;
-    const onlyB = { ...b, points: p.onlyB.map((q) => b.points[q.b]) };
-    if (!text && onlyB.points.length === 0) return null;
+    const onlyB = subList(b, p.onlyB.b);
+    if (!text && onlyB.count === 0) return null;
     if (text && !text.ok) return text;
     const lists = text ? [onlyB, text.value] : [onlyB];
-    return attempt(() => {
-      const moved = transformOthers(r, lists);
-      if (rig) withSigma(moved, rig, lists, current);
-      return moved;
-    });
+    return attempt(() => moveOthers(r, rig, lists, current));
   });
   // External lists keep their identity while their texts do, so the comparison stays cached.
   const externalInputs = memoLast((names: string, ...lists: (Outcome<ParsedList> | null)[]): ExternalInput[] => {
@@ -276,10 +299,17 @@ export function createEngine(): (state: AppState) => Result {
   );
   const positive = memoLast((text: string) => numberField(text, (v) => v > 0, '> 0'));
   const nonNegative = memoText((text: string) => numberField(text, (v) => v >= 0, '≥ 0'));
+  const hash = inputHash();
 
-  return (state) => {
-    const frames = state.frames.map((f) => parseCached(f.text));
-    const externals = state.externals.map((e) => parseCached(e.text));
+  return async (state, control = noControl) => {
+    const ctl = control;
+    ctl.progress('parse', 0, 1);
+    const parsed: (Outcome<ParsedList> | null)[] = [];
+    for (const f of state.frames) {
+      parsed.push(parseCached(f.text));
+      await ctl.pause();
+    }
+    const externalLists = state.externals.map((e) => parseCached(e.text));
     const tol = nonNegative(state.tolerance.text);
     const tolerance = tol.ok && tol.value !== null ? tol.value * lengthFactor(state.tolerance.unit, state.residualUnit) : 0;
     const model = modelCached(state.model, state.fixedScale, state.fixedScaleUnit);
@@ -291,35 +321,65 @@ export function createEngine(): (state: AppState) => Result {
       barNominal: nominal.ok ? null : nominal.error,
       barUncertainty: uncertainty.ok ? null : uncertainty.error,
     };
-    const out: Result = { frames, pairing: null, fit: null, externals, comparison: null, bars: null, others: null, fields, tolerance, rigorousError: null, verdict: null };
-    const [a, b] = frames;
+    const out: Result = {
+      frames: parsed.map(viewOf),
+      pairing: null,
+      fit: null,
+      order: null,
+      externals: externalLists.map(viewOf),
+      comparison: null,
+      bars: null,
+      others: null,
+      fields,
+      tolerance,
+      rigorousError: null,
+      verdict: null,
+      inputHash: hash(state),
+    };
+    const [a, b] = parsed;
     if (!a?.ok || !b?.ok) return out;
     out.pairing = pairing(a.value, b.value);
     if (!out.pairing.ok) return out;
     const p = out.pairing.value;
+    const excludedKey = state.excluded.length ? JSON.stringify([...state.excluded].sort()) : '';
+    const sortTable = (r: Residuals) => {
+      ctl.progress('sort', 0, 1);
+      out.order = sorted(r, state.sort.column, state.sort.descending);
+    };
     if (!model.ok) {
       out.fit = model;
+      sortTable(unfitted(p, excludedKey));
       return out;
     }
-    const excludedKey = state.excluded.length ? JSON.stringify([...state.excluded].sort()) : '';
+    await ctl.pause();
+    ctl.progress('fit', 0, 1);
     const f = fitted(a.value, b.value, p, model.value, excludedKey);
     if (!f.ok) {
       out.fit = f;
+      sortTable(unfitted(p, excludedKey));
       return out;
     }
+    await ctl.pause();
     current = state;
+    ctl.progress('adjust', 0, 1);
     const adj = adjusted(a.value, b.value, p, model.value, f.value, adjustKey(state));
     if (!adj.rig.ok && wanted(state, a.value, b.value)) {
       out.fit = adj.rig;
+      sortTable(unfitted(p, excludedKey));
       return out;
     }
     out.rigorousError = adj.rig.ok ? null : adj.rig.error;
     const report = adj.report;
     out.fit = solved(report, adj.rig.ok ? adj.rig.value : null, p, state.inputUnit, state.residualUnit, tolerance);
-    const ext = externalInputs(JSON.stringify(state.externals.map((e) => e.name)), ...externals);
+    if (out.fit.ok) sortTable(out.fit.value.residuals);
+    await ctl.pause();
+    ctl.progress('compare', 0, 1);
+    const ext = externalInputs(JSON.stringify(state.externals.map((e) => e.name)), ...externalLists);
     const fixedScale = model.value.kind === 'fixed_scale' ? model.value.scale : undefined;
     out.comparison = compared(a.value, b.value, p, report, fixedScale, ext);
     if (state.bars.text.trim() !== '') out.bars = bars(out.comparison, barsCached(state.bars.text), nominal, uncertainty, ext);
+    await ctl.pause();
+    ctl.progress('others', 0, 1);
     out.others = others(report, adj.rig.ok ? adj.rig.value : null, b.value, p, parseCached(state.otherPoints), adjustKey(state));
     out.verdict = verdicts(out.fit.ok ? out.fit.value : null, tolerance, state.verdict.meanError, state.verdict.barRatio, out.bars?.ok ? out.bars.value : null);
     return out;

@@ -5,7 +5,8 @@
 // one shown.
 import { adjust, instrumentCovariances, isotropicCovariances, sigmaCovariances, type AdjustReport, type Centre } from '../lib/adjust';
 import { parseNumber, type ParsedList } from '../lib/parse';
-import type { Pairing } from '../lib/pairing';
+import { coordinates, sigmas, type Pairing } from '../lib/pairing';
+import { packedAt } from '../lib/packed';
 import type { Model } from '../lib/types';
 import { lengthFactor, type LengthUnit } from '../lib/units';
 import { attempt, failure, type Outcome } from '../state/outcome';
@@ -41,8 +42,8 @@ function position(text: string): Outcome<[number, number, number]> {
 
 /** The covariances of the chosen points of one frame: null when exact, 'unknown' when nothing is
  * said about them. */
-export function frameCovariances(u: FrameUncertainty, list: ParsedList, indices: number[], unit: LengthUnit, frame: 'A' | 'B'): Outcome<Float64Array | null | 'unknown'> {
-  const points = Float64Array.from(indices.flatMap((i) => list.points[i].xyz));
+export function frameCovariances(u: FrameUncertainty, list: ParsedList, indices: ArrayLike<number>, unit: LengthUnit, frame: 'A' | 'B'): Outcome<Float64Array | null | 'unknown'> {
+  const points = coordinates(list, indices);
   switch (u.kind) {
     case 'exact':
       return { ok: true, value: null };
@@ -67,7 +68,7 @@ export function frameCovariances(u: FrameUncertainty, list: ParsedList, indices:
     }
     case 'none':
       if (!list.hasSigma) return { ok: true, value: 'unknown' };
-      return attempt(() => sigmaCovariances(indices.flatMap((i) => list.points[i].sigma ?? [NaN, NaN, NaN])));
+      return attempt(() => sigmaCovariances(sigmas(list, indices) ?? new Float64Array(3 * indices.length).fill(NaN)));
   }
 }
 
@@ -96,7 +97,8 @@ function locks(state: AppState, model: Model): Outcome<(number | null)[]> {
 function centre(state: AppState, pairing: Pairing): Outcome<Centre> {
   if (state.centre.kind !== 'point') return { ok: true, value: { kind: state.centre.kind } };
   const id = state.centre.point.trim().normalize('NFC');
-  const index = pairing.pairs.findIndex((p) => p.id === id);
+  let index = -1;
+  for (let i = 0; i < pairing.count && index < 0; i++) if (packedAt(pairing.ids, i) === id) index = i;
   return index >= 0 ? { ok: true, value: { kind: 'point', index } } : failure('centre_unknown', { id: state.centre.point });
 }
 
@@ -117,7 +119,7 @@ export interface RigorousInput {
 /** The adjustment for the state, or why it cannot be made. */
 export function rigorous({ a, b, pairing, model, inFit, state }: RigorousInput): Outcome<Rigorous> {
   const lists = [a, b];
-  const indices = [pairing.pairs.map((p) => p.a), pairing.pairs.map((p) => p.b)];
+  const indices = [pairing.a, pairing.b];
   const covs: (Float64Array | null | 'unknown')[] = [];
   for (let i = 0; i < 2; i++) {
     const c = frameCovariances(state.frames[i].uncertainty, lists[i], indices[i], state.inputUnit, i === 0 ? 'A' : 'B');
@@ -134,15 +136,15 @@ export function rigorous({ a, b, pairing, model, inFit, state }: RigorousInput):
   const levels = [level(state.statistics.alpha, 'alpha'), level(state.statistics.alpha0, 'alpha0'), level(state.statistics.beta, 'beta')];
   for (const l of levels) if (!l.ok) return l;
   const [alpha, alpha0, beta] = levels.map((l) => (l.ok ? l.value : NaN));
-  const n = pairing.pairs.length;
+  const n = pairing.count;
   // No σ at all: unit weights in A, B exact, σ0 estimated — the closed form's own model.
   const covA = known ? (covs[0] === 'unknown' ? null : covs[0]) : isotropicCovariances(n, 1);
   const covB = known ? (covs[1] === 'unknown' ? null : covs[1]) : null;
   const lockedByUser = state.locks.held.some(Boolean);
   return attempt(() => ({
     report: adjust(
-      Float64Array.from(indices[0].flatMap((i) => a.points[i].xyz)),
-      Float64Array.from(indices[1].flatMap((i) => b.points[i].xyz)),
+      coordinates(a, indices[0]),
+      coordinates(b, indices[1]),
       { covA, covB, inFit, locks: held.value, centre: c.value, tests: { alpha, alpha0, beta, sigma0Known: known }, snooping: state.statistics.snooping },
     ),
     known,

@@ -50,8 +50,10 @@ export { checkBars } from './scale-bars';
 export type { FitOptions, FitReport, Model, ScoreReport, Sigma, Statistics, TransformParams, TransformReport, Warning } from './types';
 /** Data shapes of the adjustment: options, report, tests, snooping steps, instrument model. */
 export type { AdjustInput, AdjustOptions, AdjustReport, Centre, GlobalTest, InstrumentModel, PointTests, SnoopStep, TestOptions } from './adjust';
-/** A parsed point list and its points. */
-export type { ParsedList, ParsedPoint, ParseNote, Separator } from './parse';
+/** A parsed point list, as columns. */
+export type { ListSummary, ParsedList, ParseNote, Separator } from './parse';
+/** Many short strings (point IDs) as one. */
+export type { PackedStrings } from './packed';
 /** The common points of two lists, and the points only one list has. */
 export type { Pairing } from './pairing';
 /** A scale bar's two ends, measured in B. */

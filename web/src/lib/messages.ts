@@ -4,6 +4,7 @@
 // catalogues extend this one.
 import en from './catalogue/en.json';
 import type { ErrorDetails } from './errors';
+import { packedAt, type PackedStrings } from './packed';
 
 export type LibraryKey = keyof typeof en;
 
@@ -54,10 +55,15 @@ function number(v: number): string {
 
 /** Figures ready for a message: 0-based point indices become IDs (or 1-based numbers), long
  * texts are cut. */
-export function figures(details: ErrorDetails, ids: readonly string[] = []): Record<string, string | number> {
+/** Point names by index: a list, or packed. */
+export type PointNames = readonly string[] | PackedStrings;
+
+const nameOf = (ids: PointNames, i: number): string | undefined => ('ends' in ids ? (i >= 0 && i < ids.ends.length ? packedAt(ids, i) : undefined) : ids[i]);
+
+export function figures(details: ErrorDetails, ids: PointNames = []): Record<string, string | number> {
   const out: Record<string, string | number> = {};
   for (const [k, v] of Object.entries(details)) {
-    if (POINT_FIELDS.includes(k) && typeof v === 'number') out[k] = ids[v] ?? String(v + 1);
+    if (POINT_FIELDS.includes(k) && typeof v === 'number') out[k] = nameOf(ids, v) ?? String(v + 1);
     else if (k === 'bar' && typeof v === 'number') out[k] = v + 1;
     else if (typeof v === 'number') out[k] = number(v);
     else if (v === null) out[k] = '—';
@@ -66,12 +72,12 @@ export function figures(details: ErrorDetails, ids: readonly string[] = []): Rec
   return out;
 }
 
-export function errorMessage(code: string, details: ErrorDetails, ids: readonly string[] = [], lookup: Lookup = english): string {
+export function errorMessage(code: string, details: ErrorDetails, ids: PointNames = [], lookup: Lookup = english): string {
   const key = `error.${code}`;
   return hasKey(key) ? lookup(key, figures(details, ids)) : lookup('error.internal', { message: quote(code) });
 }
 
-export function warningMessage(code: string, details: ErrorDetails, ids: readonly string[] = [], lookup: Lookup = english): string {
+export function warningMessage(code: string, details: ErrorDetails, ids: PointNames = [], lookup: Lookup = english): string {
   const key = `warning.${code}`;
   return lookup(hasKey(key) ? key : 'warning.other', figures(details, ids));
 }

@@ -4,11 +4,13 @@
 // The widget owns its document, so it sets the document's language and title as the page does.
 import '../styles.css';
 import '../embed/embed.css';
+import { serveIfWorker } from '../engine/worker';
 import { App } from '../app/app';
 
 declare const __APP_VERSION__: string;
 
-const root = document.getElementById('app');
+// The same script is the engine's worker (see engine/bridge.ts); there it serves and stops here.
+const root = serveIfWorker() ? null : document.getElementById('app');
 if (root) {
   const lang = new URLSearchParams(location.search).get('lang');
   const app = new App(root, {

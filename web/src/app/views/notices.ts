@@ -42,8 +42,8 @@ function banner(c: Ctx, n: Notice): HTMLElement | null {
       return box('file-error', true, t('notice.fileError', { file: n.file, target: n.target, message: errorText(t, n.error) }), dismiss);
     case 'state-error':
       return box('state-error', true, t('notice.stateError', { message: errorText(t, n.error) }), dismiss);
-    case 'busy':
-      return box('busy', false, t('notice.busy'));
+    case 'no-worker':
+      return box('no-worker', false, t('notice.noWorker'), dismiss);
   }
 }
 

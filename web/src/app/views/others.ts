@@ -1,7 +1,8 @@
 // "Transform other points": points measured in B, carried into A.
 import { fixed } from '../../lib/format';
+import { packedAt } from '../../lib/packed';
 import { coordinateDecimals, lengthFactor, unitSlug } from '../../lib/units';
-import { data, h, nextId } from '../dom';
+import { append, data, h, nextId } from '../dom';
 import { errorText } from '../messages';
 import { group, type Ctx, type Section } from '../view';
 
@@ -31,9 +32,12 @@ function output(c: Ctx): HTMLElement {
     return el;
   }
   const decimals = coordinateDecimals(c.state.inputUnit) + 1;
-  const withSigma = moved.value.some((p) => Number.isFinite(p.sigma[0]));
+  const m = moved.value;
+  const withSigma = m.count > 0 && Number.isFinite(m.sigma[0]);
+  const shown = Math.min(m.count, MAX_SHOWN);
+  const cells = (a: Float64Array, i: number) => [a[3 * i], a[3 * i + 1], a[3 * i + 2]];
   const f = lengthFactor(c.state.inputUnit, c.state.residualUnit);
-  el.append(
+  append(el, [
     h('h3', {}, t('others.result')),
     h('div', { class: 'scroll' },
       h('table', { attrs: { 'data-testid': 'others-table' } },
@@ -42,17 +46,21 @@ function output(c: Ctx): HTMLElement {
           ['x', 'y', 'z'].map((a) => h('th', { attrs: { scope: 'col' } }, data(a, 'axis'))),
           withSigma ? ['x', 'y', 'z'].map((a) => h('th', { attrs: { scope: 'col' } }, t('others.sigma', { axis: a, unit: t(`units.${unitSlug(c.state.residualUnit)}`) }))) : null,
         )),
-        h('tbody', {}, moved.value.map((p) => h('tr', {},
-          h('th', { attrs: { scope: 'row' } }, data(p.id, 'id')),
-          p.xyz.map((v) => h('td', {}, data(fixed(v, decimals)))),
-          withSigma ? p.sigma.map((v) => h('td', {}, data(fixed(v * f, c.state.decimals)))) : null,
+        h('tbody', {}, Array.from({ length: shown }, (_, i) => h('tr', {},
+          h('th', { attrs: { scope: 'row' } }, data(packedAt(m.ids, i), 'id')),
+          cells(m.xyz, i).map((v) => h('td', {}, data(fixed(v, decimals)))),
+          withSigma ? cells(m.sigma, i).map((v) => h('td', {}, data(fixed(v * f, c.state.decimals)))) : null,
         ))),
       ),
     ),
+    shown < m.count ? h('p', { class: 'hint' }, t('others.truncated', { shown, count: m.count })) : null,
     h('button', { class: 'no-print', attrs: { type: 'button', 'data-testid': 'others-download', 'data-focus': 'others-download' }, on: { click: () => c.act.download('others') } }, t('others.download')),
-  );
+  ]);
   return el;
 }
+
+/** Rows drawn at most; the download holds every point. */
+const MAX_SHOWN = 2000;
 
 export const others: Section = group(
   (c) => [c.lang],

@@ -1,6 +1,6 @@
 // A frame's pane: its name, its point list (typed, pasted, opened or dropped) and the status line
 // that says how the list was read, or which line is wrong.
-import type { ParsedList } from '../../lib/parse';
+import type { FrameView } from '../../engine/pipeline';
 import { frameLetter } from '../../state/state';
 import type { Outcome } from '../../state/outcome';
 import { append, h, nextId } from '../dom';
@@ -73,7 +73,7 @@ function inputs(c: Ctx, i: number): HTMLElement {
   );
 }
 
-function status(c: Ctx, i: number, outcome: Outcome<ParsedList> | null): HTMLElement {
+function status(c: Ctx, i: number, outcome: Outcome<FrameView> | null): HTMLElement {
   const { t } = c;
   const testLetter = frameLetter(i).toLowerCase();
   const el = h('div', { class: 'status', attrs: { 'data-testid': `status-${testLetter}` } });
@@ -92,7 +92,7 @@ function status(c: Ctx, i: number, outcome: Outcome<ParsedList> | null): HTMLEle
   }
   const l = outcome.value;
   const parts = [
-    t('pane.summary', { count: l.points.length, ids: t(l.hasIds ? 'pane.withIds' : 'pane.withoutIds'), separator: t(`separator.${l.separator}`) }),
+    t('pane.summary', { count: l.count, ids: t(l.hasIds ? 'pane.withIds' : 'pane.withoutIds'), separator: t(`separator.${l.separator}`) }),
     l.headerLine !== null ? t('pane.headerLine', { line: l.headerLine }) : null,
     l.decimalComma ? t('pane.decimalComma') : null,
   ].filter((p) => p !== null);

@@ -1,7 +1,7 @@
 // The printed report: a header with what a filed report must say about its data, and an appendix
 // listing the input coordinates the transform was computed from.
 import { fixed } from '../../lib/format';
-import type { ParsedList } from '../../lib/parse';
+import type { FrameView } from '../../engine/pipeline';
 import { coordinateDecimals, unitSlug } from '../../lib/units';
 import type { MessageKey } from '../../i18n/i18n';
 import { frameLetter } from '../../state/state';
@@ -37,14 +37,15 @@ function header(c: Ctx): HTMLElement {
   );
 }
 
-function frameTable(c: Ctx, i: number, list: ParsedList): HTMLElement {
+function frameTable(c: Ctx, i: number, list: FrameView): HTMLElement {
   const d = coordinateDecimals(c.state.inputUnit);
   return h('div', { class: 'block' },
     h('h3', {}, c.t('report.inputFrame', { letter: frameLetter(i), name: c.state.frames[i].name })),
     h('table', { class: 'appendix-table' },
       h('thead', {}, h('tr', {}, h('th', { attrs: { scope: 'col' } }, c.t('residuals.id')), ['x', 'y', 'z'].map((a) => h('th', { attrs: { scope: 'col' } }, data(a, 'axis'))))),
-      h('tbody', {}, list.points.map((p, k) => h('tr', {}, h('th', { attrs: { scope: 'row' } }, data(p.id ?? String(k + 1), 'id')), p.xyz.map((v) => h('td', {}, data(fixed(v, d))))))),
+      h('tbody', {}, Array.from({ length: list.head.xyz.length / 3 }, (_, k) => h('tr', {}, h('th', { attrs: { scope: 'row' } }, data(list.head.ids?.[k] ?? String(k + 1), 'id')), [0, 1, 2].map((j) => h('td', {}, data(fixed(list.head.xyz[3 * k + j], d))))))),
     ),
+    list.count > list.head.xyz.length / 3 ? h('p', { class: 'hint' }, c.t('report.appendixTruncated', { shown: list.head.xyz.length / 3, count: list.count })) : null,
   );
 }
 

@@ -9,6 +9,7 @@ import type { MessageKey, T } from '../../i18n/i18n';
 import { copyText, data, h } from '../dom';
 import { errorText, warningText } from '../messages';
 import type { Ctx, Section } from '../view';
+import { packedAt, packedCount, packedHead, type PackedStrings } from '../../lib/packed';
 
 function copyButton(t: T, label: string, text: () => string, testId: string): HTMLElement {
   const note = h('span', { class: 'hint', attrs: { role: 'status' } });
@@ -109,12 +110,19 @@ function transformBlock(t: T, tr: TransformReport, titleKey: MessageKey, testId:
   );
 }
 
+/** IDs named in a line: the first few of many, and how many more. */
+const NAMED = 20;
+function someOf(ids: PackedStrings): string {
+  const n = packedCount(ids);
+  return packedHead(ids, NAMED).join(', ') + (n > NAMED ? `, … (+${n - NAMED})` : '');
+}
+
 function pairingLine(c: Ctx, p: Pairing): HTMLElement {
   const { t } = c;
   return h('p', { class: 'pairing', attrs: { 'data-testid': 'pairing' } },
-    h('span', {}, t(p.byId ? 'pairing.byId' : 'pairing.byOrder', { count: p.pairs.length })),
-    p.onlyA.length ? h('span', {}, t('pairing.onlyA', { ids: p.onlyA.join(', ') })) : null,
-    p.onlyB.length ? h('span', {}, t('pairing.onlyB', { ids: p.onlyB.map((q) => q.id).join(', ') })) : null,
+    h('span', {}, t(p.byId ? 'pairing.byId' : 'pairing.byOrder', { count: p.count })),
+    packedCount(p.onlyA) ? h('span', {}, t('pairing.onlyA', { ids: someOf(p.onlyA) })) : null,
+    packedCount(p.onlyB.ids) ? h('span', {}, t('pairing.onlyB', { ids: someOf(p.onlyB.ids) })) : null,
   );
 }
 
@@ -122,10 +130,10 @@ function solvedView(c: Ctx, s: Solved, p: Pairing): HTMLElement[] {
   const { t, state } = c;
   const r = s.report;
   const tr = r.transform;
-  const ids = p.pairs.map((q) => q.id);
+  const ids = p.ids;
   const resUnit = t(`units.${unitSlug(state.residualUnit)}`);
   const cd = coordinateDecimals(state.inputUnit) + 1;
-  const worst = s.worst >= 0 ? s.rows[s.worst] : null;
+  const worst = s.worst >= 0 ? { id: packedAt(p.ids, s.worst), d: s.residuals.d[s.worst] } : null;
   const q = tr.quaternion;
   const aa = tr.axisAngle;
   return [
@@ -179,7 +187,7 @@ function render(c: Ctx): HTMLElement {
   section.append(pairingLine(c, p));
   if (!result.fit) return section;
   if (!result.fit.ok) {
-    section.append(h('p', { class: 'error', attrs: { role: 'alert', 'data-testid': 'fit-error' } }, t('results.error', { message: errorText(t, result.fit.error, p.pairs.map((q) => q.id)) })));
+    section.append(h('p', { class: 'error', attrs: { role: 'alert', 'data-testid': 'fit-error' } }, t('results.error', { message: errorText(t, result.fit.error, p.ids) })));
     return section;
   }
   section.append(...solvedView(c, result.fit.value, p));

@@ -9,6 +9,10 @@ import type { MessageKey, T } from '../../i18n/i18n';
 import { append, data, h } from '../dom';
 import { errorText } from '../messages';
 import type { Ctx, Section } from '../view';
+import { packedAt, packedCount, type PackedStrings } from '../../lib/packed';
+
+/** Point i's ID, or its 1-based number where the pairing has none. */
+const nameOf = (ids: PackedStrings, i: number) => (i >= 0 && i < packedCount(ids) ? packedAt(ids, i) : String(i + 1));
 
 const PARAMETER_LABELS = ['Tx', 'Ty', 'Tz', 'εX', 'εY', 'εZ', 'S'];
 /** Rows whose value is a catalogue sentence, not a figure: interface text, not data. */
@@ -19,19 +23,19 @@ function pValue(p: number): string {
   return p < 1e-4 ? p.toExponential(1) : sigma(p);
 }
 
-function ruleText(c: Ctx, r: Rule, ids: string[]): string {
+function ruleText(c: Ctx, r: Rule, ids: PackedStrings): string {
   const { t, state } = c;
   const unit = t(`units.${unitSlug(state.residualUnit)}`);
   const d = state.decimals;
-  const point = r.point >= 0 ? ids[r.point] ?? String(r.point + 1) : '';
+  const point = r.point >= 0 ? nameOf(ids, r.point) : '';
   const params = { value: fixed(r.value, r.code === 'bar' ? 2 : d), limit: fixed(r.limit, r.code === 'bar' ? 2 : d), unit, point };
   if (r.code === 'global_test') return t(r.passed ? 'verdict.global_test.pass' : 'verdict.global_test.fail', { omega: fixed(r.value, 2), critical: fixed(r.limit, 2) });
   if (r.code === 'outliers') return t(r.passed ? 'verdict.outliers.pass' : 'verdict.outliers.fail', { count: r.value, point });
-  if (r.code === 'snooped') return t('verdict.snooped.fail', { count: r.value, ids: (r.points ?? []).map((k) => ids[k] ?? String(k + 1)).join(', ') });
+  if (r.code === 'snooped') return t('verdict.snooped.fail', { count: r.value, ids: (r.points ?? []).map((k) => nameOf(ids, k)).join(', ') });
   return t(`verdict.${r.code}.${r.passed ? 'pass' : 'fail'}` as MessageKey, params);
 }
 
-function verdictBanner(c: Ctx, ids: string[]): HTMLElement | null {
+function verdictBanner(c: Ctx, ids: PackedStrings): HTMLElement | null {
   const v = c.result.verdict;
   if (!v) return null;
   const { t } = c;
@@ -54,7 +58,7 @@ function render(c: Ctx): HTMLElement {
   const section = h('section', { class: 'statistics', attrs: { 'aria-labelledby': 'stats-title', 'data-testid': 'statistics' } }, h('h2', { id: 'stats-title' }, t('stats.title')));
   const fit = result.fit?.ok ? result.fit.value : null;
   if (!fit || !result.pairing?.ok) return section;
-  const ids = result.pairing.value.pairs.map((p) => p.id);
+  const ids = result.pairing.value.ids;
   const banner = verdictBanner(c, ids);
   if (banner) section.append(banner);
   if (result.rigorousError) section.append(h('p', { class: 'error', attrs: { 'data-testid': 'rigorous-error' } }, t('stats.unavailable', { message: errorText(t, result.rigorousError, ids) })));
@@ -74,7 +78,7 @@ function render(c: Ctx): HTMLElement {
     ['stats.redundancy', String(adj.redundancy)],
     ['stats.global', g.tested ? t('stats.globalLine', { omega: fixed(g.omega, 2), r: g.redundancy, critical: fixed(g.critical, 2), p: pValue(g.pValue), alpha: pct(lv.alpha) }) : t('stats.globalUntested')],
     ['stats.levels', t('stats.levelsLine', { alpha0: pct(lv.alpha0), beta: pct(lv.beta), w: fixed(adj.tests.wCritical, 2), t3: fixed(adj.tests.t3Critical, 2) })],
-    ['stats.largest', adj.tests.largest >= 0 ? ids[adj.tests.largest] : '—'],
+    ['stats.largest', adj.tests.largest >= 0 ? nameOf(ids, adj.tests.largest) : '—'],
     ['stats.iterations', String(adj.iterations)],
   ];
   append(section, [
@@ -86,7 +90,7 @@ function render(c: Ctx): HTMLElement {
           h('h3', {}, t('stats.snooping')),
           // Each round: the adjustment's σ̂0 and largest test; a rejected point is removed before the next.
           h('ol', {}, adj.snooping.map((s) => {
-            const params = { id: ids[s.point] ?? String(s.point + 1), statistic: fixed(s.statistic, 2), critical: fixed(s.critical, 2), sigma0: sigma0Text(s.sigma0) };
+            const params = { id: nameOf(ids, s.point), statistic: fixed(s.statistic, 2), critical: fixed(s.critical, 2), sigma0: sigma0Text(s.sigma0) };
             return h('li', {}, t(s.removed ? 'stats.snoopStep' : 'stats.snoopEnd', params));
           })),
         )

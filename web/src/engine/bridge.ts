@@ -1,0 +1,177 @@
+// The page's side of the engine: a module worker made from the calculator's own script (so it
+// works from file://, in the widget and in the element, with no second file), or the pipeline on
+// the page thread where the host forbids workers. The latest request wins: an older run still
+// going when a newer one is sent gives way at its next pause; Cancel ends the worker outright.
+import type { AppState } from '../state/state';
+import { Cancelled, type Control, type Stage } from './control';
+import { exportText, type ExportKind } from './exports';
+import { createEngine, type Result } from './pipeline';
+import { elideTexts, merge, type Reply, type Request, type TextSlot } from './wire';
+
+export interface Progress {
+  stage: Stage;
+  done: number;
+  total: number;
+}
+
+export interface EngineClient {
+  /** Where the pipeline runs; with the reason when it is the page thread. */
+  readonly mode: { kind: 'worker' } | { kind: 'page'; reason: 'unsupported' | 'refused' | 'failed' };
+  /** The result for `state`, or null when a newer request or Cancel replaced it. */
+  run(state: AppState, onProgress: (p: Progress) => void): Promise<Result | null>;
+  /** An export of the last result delivered, built where it lives. */
+  exportText(kind: ExportKind, meta: { tool: string; version: string; created: string }): Promise<string | null>;
+  /** Stops the run under way (the worker is ended and started afresh: its caches go). */
+  cancel(): void;
+}
+
+/** The page thread's engine: the same pipeline, pausing with a task so the page can paint. */
+function pageEngine(reason: 'unsupported' | 'refused' | 'failed'): EngineClient {
+  const engine = createEngine();
+  let latest = 0;
+  let last: { state: AppState; result: Result } | null = null;
+  return {
+    mode: { kind: 'page', reason },
+    async run(state, onProgress) {
+      const id = ++latest;
+      const control: Control = {
+        progress: (stage, done, total) => onProgress({ stage, done, total }),
+        pause: async () => {
+          await new Promise((r) => setTimeout(r, 0));
+          if (latest !== id) throw new Cancelled();
+        },
+      };
+      try {
+        const result = await engine(state, control);
+        if (latest !== id) return null;
+        last = { state, result };
+        return result;
+      } catch (e) {
+        if (e instanceof Cancelled) return null;
+        throw e;
+      }
+    },
+    async exportText(kind, meta) {
+      return last ? exportText(kind, last.state, last.result, meta) : null;
+    },
+    cancel() {
+      latest++;
+    },
+  };
+}
+
+interface Pending {
+  state: AppState;
+  resolve(r: Result | null): void;
+  reject(e: Error): void;
+  onProgress(p: Progress): void;
+}
+
+function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineClient): EngineClient {
+  let worker: Worker;
+  let sent = new Map<TextSlot, string>();
+  let last: Result | null = null;
+  let nextId = 0;
+  const runs = new Map<number, Pending>();
+  const exports = new Map<number, (text: string | null) => void>();
+  let broken: EngineClient | null = null;
+
+  const start = (w = make()) => {
+    worker = w;
+    sent = new Map();
+    last = null;
+    worker.addEventListener('message', (e: MessageEvent<Reply>) => receive(e.data));
+    // A worker that cannot start (a policy refusing it after all, a script error) hands every
+    // request to the page thread.
+    worker.addEventListener('error', (e) => {
+      e.preventDefault();
+      const page = (broken ??= fallback());
+      for (const [, p] of runs) page.run(p.state, p.onProgress).then(p.resolve, p.reject);
+      runs.clear();
+      for (const [, r] of exports) r(null);
+      exports.clear();
+    });
+  };
+
+  const receive = (m: Reply) => {
+    if (m.type === 'progress') runs.get(m.id)?.onProgress(m);
+    else if (m.type === 'export') {
+      exports.get(m.id)?.(m.text);
+      exports.delete(m.id);
+    } else {
+      const p = runs.get(m.id);
+      runs.delete(m.id);
+      if (m.type === 'failed') {
+        p?.reject(new Error(m.message));
+        return;
+      }
+      last = merge(m, last);
+      p?.resolve(last);
+    }
+    // Older runs the worker gave up on end without a reply.
+    if (m.type !== 'progress' && m.type !== 'export') {
+      for (const [id, q] of runs) {
+        if (id < m.id) {
+          q.resolve(null);
+          runs.delete(id);
+        }
+      }
+    }
+  };
+
+  start(first);
+  const client: EngineClient = {
+    get mode() {
+      return broken ? broken.mode : { kind: 'worker' as const };
+    },
+    run(state, onProgress) {
+      if (broken) return broken.run(state, onProgress);
+      const id = ++nextId;
+      const { state: elided, kept } = elideTexts(state, sent);
+      return new Promise((resolve, reject) => {
+        runs.set(id, { state, resolve, reject, onProgress });
+        worker.postMessage({ type: 'run', id, state: elided, kept } satisfies Request);
+      });
+    },
+    exportText(kind, meta) {
+      if (broken) return broken.exportText(kind, meta);
+      const id = ++nextId;
+      return new Promise((resolve) => {
+        exports.set(id, resolve);
+        worker.postMessage({ type: 'export', id, kind, meta } satisfies Request);
+      });
+    },
+    cancel() {
+      if (broken) return broken.cancel();
+      worker.terminate();
+      for (const [, p] of runs) p.resolve(null);
+      runs.clear();
+      for (const [, r] of exports) r(null);
+      exports.clear();
+      start();
+    },
+  };
+  return client;
+}
+
+declare const __procrustesBundle: (() => void) | undefined;
+
+/** The calculator's own script, when the build wrapped it so (see vite.config.ts). */
+function ownSource(): string | null {
+  return typeof __procrustesBundle === 'function' ? `(${__procrustesBundle.toString()})();\n` : null;
+}
+
+/** The engine: in a worker when the build and the host allow one, on the page thread otherwise. */
+export function connectEngine(options: { worker?: boolean } = {}): EngineClient {
+  const source = options.worker === false ? null : ownSource();
+  if (source === null || typeof Worker === 'undefined' || typeof Blob === 'undefined') return pageEngine('unsupported');
+  let url: string;
+  try {
+    url = URL.createObjectURL(new Blob([source], { type: 'text/javascript' }));
+    const make = () => new Worker(url, { type: 'module', name: 'procrustes-engine' });
+    // A policy without blob: in worker-src refuses the worker at once (SecurityError).
+    return workerEngine(make, make(), () => pageEngine('failed'));
+  } catch {
+    return pageEngine('refused');
+  }
+}

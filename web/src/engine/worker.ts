@@ -1,0 +1,82 @@
+// The worker's side of the boundary: one engine with its stage caches, the latest request wins.
+// A run gives way at each pause of the pipeline; if a newer request arrived meanwhile, the run
+// stops there (its finished stages stay cached) and the newer one starts.
+import { Cancelled, type Control } from './control';
+import { exportText } from './exports';
+import { createEngine, type Result } from './pipeline';
+import { buffers, diff, restoreTexts, type Reply, type Request, type TextSlot } from './wire';
+
+export interface Port {
+  postMessage(message: Reply, transfer?: Transferable[]): void;
+  addEventListener(type: 'message', listener: (e: MessageEvent<Request>) => void): void;
+}
+
+/** A pause that lets queued messages in: a task, not a microtask. */
+function yieldTask(): Promise<void> {
+  return new Promise((resolve) => setTimeout(resolve, 0));
+}
+
+/** Drops what the page does not show and cannot use: the adjustment's copy of its inputs. */
+function forPage(r: Result): Result {
+  const fit = r.fit;
+  if (!fit?.ok || !fit.value.rigorous) return r;
+  const rig = fit.value.rigorous;
+  const input = { ...rig.report.input, a: new Float64Array(0), b: new Float64Array(0), covA: null, covB: null };
+  return { ...r, fit: { ok: true, value: { ...fit.value, rigorous: { ...rig, report: { ...rig.report, input } } } } };
+}
+
+/** Serves engine requests on `port` until the worker is terminated. */
+export function serve(port: Port): void {
+  const engine = createEngine();
+  const texts = new Map<TextSlot, string>();
+  let latest = 0;
+  let last: Result | null = null;
+  let lastSent: Result | null = null;
+  let state: Extract<Request, { type: 'run' }>['state'] | null = null;
+
+  const run = async (req: Extract<Request, { type: 'run' }>) => {
+    const s = restoreTexts(req.state, req.kept, texts);
+    const control: Control = {
+      progress: (stage, done, total) => port.postMessage({ type: 'progress', id: req.id, stage, done, total }),
+      pause: async () => {
+        await yieldTask();
+        if (latest !== req.id) throw new Cancelled();
+      },
+    };
+    try {
+      const result = await engine(s, control);
+      if (latest !== req.id) return;
+      // The page keeps its copy of every stage that did not change; the rest is cloned here and
+      // its buffers moved, so the engine's caches stay intact.
+      const reply = diff(req.id, result, lastSent);
+      const changed = structuredClone(reply.changed.fit ? { ...reply.changed, fit: forPage({ ...result }).fit } : reply.changed);
+      last = result;
+      lastSent = result;
+      state = s;
+      port.postMessage({ ...reply, changed }, buffers(changed));
+    } catch (e) {
+      if (e instanceof Cancelled) return;
+      port.postMessage({ type: 'failed', id: req.id, message: e instanceof Error ? `${e.name}: ${e.message}` : String(e) });
+    }
+  };
+
+  port.addEventListener('message', (e) => {
+    const req = e.data;
+    if (req.type === 'run') {
+      latest = req.id;
+      void run(req);
+    } else if (req.type === 'export') {
+      const text = last && state ? exportText(req.kind, state, last, req.meta) : null;
+      port.postMessage({ type: 'export', id: req.id, text });
+    }
+  });
+}
+
+/** In the engine's worker (the calculator's own script, started by connectEngine): serves
+ * requests and returns true; on a page, returns false and does nothing. */
+export function serveIfWorker(): boolean {
+  const scope = globalThis as unknown as { document?: unknown; postMessage?: unknown; addEventListener?: unknown };
+  if (scope.document !== undefined || typeof scope.postMessage !== 'function' || typeof scope.addEventListener !== 'function') return false;
+  serve(globalThis as unknown as Port);
+  return true;
+}
