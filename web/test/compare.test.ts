@@ -4,7 +4,8 @@ import { describe, expect, it } from 'vitest';
 import paper from '../src/example/wang2014.json';
 import { parseBars } from '../src/lib/bars';
 import { compareMethods } from '../src/lib/compare';
-import { pairPoints } from '../src/lib/pairing';
+import { pack, packedHead } from '../src/lib/packed';
+import { pairPoints, type Pairing } from '../src/lib/pairing';
 import { parsePoints } from '../src/lib/parse';
 import { checkBars } from '../src/lib/scale-bars';
 import { applyTransform } from '../src/lib/solver';
@@ -13,7 +14,7 @@ const list = (pts: number[][], ids: string[] = paper.ids) => parsePoints(pts.map
 const a = list(paper.a);
 const b = list(paper.b);
 const pairing = pairPoints(a, b);
-const weights = pairing.pairs.map(() => 1);
+const weights = Array.from({ length: pairing.count }, () => 1);
 
 describe('external results', () => {
   it('names the situation when none of the IDs matches a common point', () => {
@@ -25,16 +26,18 @@ describe('external results', () => {
   });
 
   it('says so when an external result without IDs is shorter than every common row of B', () => {
-    const late = { ...pairing, pairs: pairing.pairs.slice(5) };
+    // The common points from the sixth on (B rows 5…8, past the external result's two rows).
+    const ids = packedHead(pairing.ids, pairing.count).slice(5);
+    const late: Pairing = { ...pairing, count: ids.length, ids: pack(ids), a: pairing.a.slice(5), b: pairing.b.slice(5) };
     const ext = { name: 'SA', list: parsePoints(paper.a.slice(0, 2).map((p) => p.join(' ')).join('\n')) };
-    const m = compareMethods(a, b, late, { weights: late.pairs.map(() => 1), externals: [ext] }).methods[2];
+    const m = compareMethods(a, b, late, { weights: Array.from({ length: late.count }, () => 1), externals: [ext] }).methods[2];
     expect(m.error).toMatchObject({ code: 'external_no_rows', details: { name: 'SA', count: 2 } });
     expect(m.error?.message).toMatch(/^external result "SA" has 2 rows and no point ID/);
   });
 
   it('says so when the matching points are all out of the fit', () => {
     const ext = { name: 'SA', list: list(paper.a.slice(0, 2)) };
-    const w = weights.map((_, i) => (i < 2 ? 0 : 1));
+    const w = weights.map((_: number, i: number) => (i < 2 ? 0 : 1));
     expect(compareMethods(a, b, pairing, { weights: w, externals: [ext] }).methods[2].error?.code).toBe('external_none_in_fit');
   });
 
@@ -90,7 +93,7 @@ describe('the scale-bar check', () => {
   });
 
   it("carries a failed method's error as the reason", () => {
-    const c = compareMethods(a, b, pairing, { weights: weights.map((_, i) => (i < 7 ? 0 : 1)), externals: [] });
+    const c = compareMethods(a, b, pairing, { weights: weights.map((_: number, i: number) => (i < 7 ? 0 : 1)), externals: [] });
     const m = checkBars(bars, 1000, NaN, c.methods, []).methods[0];
     expect(m.reason?.code).toBe('too_few_used_points');
     expect(m.maxError).toBeNaN();

@@ -47,8 +47,9 @@ describe('pointsCsv', () => {
   it('round-trips hostile IDs and exact coordinates through parsePoints', () => {
     const points = hostile.map((id, i) => ({ id, xyz: [0.1 + i / 3, -0, -(1e-300 * i)] as [number, number, number] }));
     const back = parsePoints(pointsCsv(points));
-    expect(back.points.map((p) => p.id)).toEqual(hostile);
-    back.points.forEach((p, i) => p.xyz.forEach((v, k) => expect(Object.is(v, points[i].xyz[k])).toBe(true)));
+    expect(back.ids).toEqual(hostile);
+    expect(back.count).toBe(points.length);
+    points.forEach((p, i) => p.xyz.forEach((v, k) => expect(Object.is(back.xyz[3 * i + k], v)).toBe(true)));
   });
 
   it('writes no cell a spreadsheet would run', () => {

@@ -27,7 +27,7 @@ describe('decodeFile', () => {
     ['UTF-16 BE without a BOM', utf16(TEXT, true, false)],
   ])('reads %s', (_, data) => {
     expect(decodeFile(data)).toBe(TEXT);
-    expect(parsePoints(decodeFile(data)).points.map((p) => p.id)).toEqual(['Å1', '点2']);
+    expect(parsePoints(decodeFile(data)).ids).toEqual(['Å1', '点2']);
   });
 
   it('reads an empty file as empty text', () => {
