@@ -3,14 +3,17 @@
 import { describe, expect, it } from 'vitest';
 import paper from '../src/example/wang2014.json';
 import { exampleState } from '../src/app/example';
-import { inputHash, othersCsv, residualCsv, resultJson, stringify } from '../src/app/exports';
-import { createEngine, type MovedPoint, type ResidualRow } from '../src/engine/pipeline';
+import { othersCsv, residualCsv, resultJson, stringify } from '../src/engine/exports';
+import { inputHash as hasher } from '../src/engine/hash';
+import { createEngine, type MovedPoints } from '../src/engine/pipeline';
+import { IN_FIT, emptyResiduals, type Residuals } from '../src/engine/residuals';
+import { pack } from '../src/lib/packed';
 import { translator } from '../src/i18n/i18n';
 import { parsePoints } from '../src/lib/parse';
 import type { AppState } from '../src/state/state';
 
 const example = exampleState(translator('en'));
-const result = createEngine()(example);
+const result = await createEngine()(example);
 if (!result.fit?.ok || !result.pairing?.ok) throw new Error('no fit');
 const solved = result.fit.value;
 const pairing = result.pairing.value;
@@ -29,7 +32,29 @@ const HOSTILE: [string, string][] = [
   [' =1+1', "' =1+1"],
 ];
 
-const row = (id: string, v = -12.5): ResidualRow => ({ order: 0, id, inFit: true, dx: v, dy: 0, dz: 1, d: 12.54, loo: NaN, overTolerance: false, w: NaN, test: NaN, rejected: false, mdb: NaN });
+/** Residual columns with one row per ID: in the fit, dx = v, dy = 0, dz = 1, d = 12.54, no LOO and no tests. */
+function rows(ids: string[], v = -12.5): Residuals {
+  const r = emptyResiduals(pack(ids), () => true);
+  r.dx.fill(v);
+  r.dy.fill(0);
+  r.dz.fill(1);
+  r.d.fill(12.54);
+  return r;
+}
+
+/** Moved points, as columns, without σ. */
+function moved(points: { id: string; line: number; xyz: [number, number, number] }[]): MovedPoints {
+  return {
+    count: points.length,
+    ids: pack(points.map((p) => p.id)),
+    lines: Uint32Array.from(points, (p) => p.line),
+    xyz: Float64Array.from(points.flatMap((p) => p.xyz)),
+    sigma: new Float64Array(3 * points.length).fill(NaN),
+  };
+}
+
+/** Each call, a fresh hasher: its text cache must not decide the result. */
+const inputHash = (s: AppState) => hasher()(s);
 
 /** The first cell of a CSV line, quotes and all (a quoted cell may hold commas and CR). */
 function firstCell(line: string): string {
@@ -40,7 +65,7 @@ function firstCell(line: string): string {
 
 describe('CSV exports neutralise formula IDs', () => {
   it.each(HOSTILE)('residualCsv: %j', (id, cell) => {
-    const csv = residualCsv([row(id)], 'um', 1);
+    const csv = residualCsv(rows([id]), 'um', 1);
     const body = csv.slice(csv.indexOf('\n') + 1);
     expect(firstCell(body)).toBe(cell);
     // The numbers stay plain numbers, -12.5 without an apostrophe.
@@ -48,21 +73,20 @@ describe('CSV exports neutralise formula IDs', () => {
   });
 
   it.each(HOSTILE)('othersCsv: %j', (id, cell) => {
-    const points: MovedPoint[] = [{ id, line: 1, xyz: [-12.5, 0, 3], sigma: [NaN, NaN, NaN] }];
-    const csv = othersCsv(points, 1);
+    const csv = othersCsv(moved([{ id, line: 1, xyz: [-12.5, 0, 3] }]), 1);
     const body = csv.slice(csv.indexOf('\n') + 1);
     expect(firstCell(body)).toBe(cell);
     expect(body.slice(cell.length)).toBe(',-12.5,0.0,3.0\n');
   });
 
   it('leaves plain IDs and numeric IDs alone, and quotes commas and quotes', () => {
-    const csv = residualCsv([row('P1'), row('-12.5'), row('+3'), row('1e5'), row('a,b'), row('say "hi"')], 'um', 1).split('\n');
+    const csv = residualCsv(rows(['P1', '-12.5', '+3', '1e5', 'a,b', 'say "hi"']), 'um', 1).split('\n');
     expect(csv.slice(1, -1).map(firstCell)).toEqual(['P1', '-12.5', '+3', '1e5', '"a,b"', '"say ""hi"""']);
   });
 
   it('no cell of either export starts with a trigger unless it is a plain number', () => {
     const ids = HOSTILE.map(([id]) => id);
-    const csvs = [residualCsv(ids.map((id) => row(id)), 'um', 2), othersCsv(ids.map((id) => ({ id, line: 1, xyz: [-1, -2, -3] as [number, number, number], sigma: [NaN, NaN, NaN] as [number, number, number] })), 2)];
+    const csvs = [residualCsv(rows(ids), 'um', 2), othersCsv(moved(ids.map((id) => ({ id, line: 1, xyz: [-1, -2, -3] }))), 2)];
     for (const csv of csvs) {
       for (const line of csv.split('\n').slice(1, -1)) {
         const first = firstCell(line).replace(/^"/, '');
@@ -73,16 +97,16 @@ describe('CSV exports neutralise formula IDs', () => {
 
   it('the other-points CSV reads back with the same IDs (the apostrophe is dropped again)', () => {
     const ids = ['=1+1', '@SUM(1)', '-1+1', 'P 1'];
-    const csv = othersCsv(ids.map((id, i) => ({ id, line: i + 1, xyz: [i, -i, 0.5] as [number, number, number], sigma: [NaN, NaN, NaN] as [number, number, number] })), 4);
+    const csv = othersCsv(moved(ids.map((id, i) => ({ id, line: i + 1, xyz: [i, -i, 0.5] }))), 4);
     const back = parsePoints(csv);
-    expect(back.points.map((p) => p.id)).toEqual(ids);
-    expect(back.points.map((p) => p.xyz[1])).toEqual([0, -1, -2, -3]);
+    expect(back.ids).toEqual(ids);
+    expect(Array.from({ length: back.count }, (_, i) => back.xyz[3 * i + 1])).toEqual([0, -1, -2, -3]);
   });
 });
 
 describe('residualCsv on the example', () => {
   it('writes the header and one row per common point, in the residual unit', () => {
-    const csv = residualCsv(solved.rows, 'um', 3).trim().split('\n');
+    const csv = residualCsv(solved.residuals, 'um', 3).trim().split('\n');
     expect(csv[0]).toBe('id,in_fit,dx_um,dy_um,dz_um,d_um,loo_d_um,w_max,t3_ratio,rejected,mdb_um');
     expect(csv).toHaveLength(10);
     expect(csv[8].startsWith('8,1,')).toBe(true);
@@ -99,16 +123,17 @@ describe('residualCsv on the example', () => {
     expect(Math.abs(Number(csv[8].split(',')[3]))).toBeCloseTo(42.5, 1);
   });
 
-  it('marks points out of the fit with 0', () => {
-    const r = createEngine()({ ...example, excluded: ['8'] });
+  it('marks points out of the fit with 0', async () => {
+    const r = await createEngine()({ ...example, excluded: ['8'] });
     if (!r.fit?.ok) throw new Error('no fit');
-    const csv = residualCsv(r.fit.value.rows, 'um', 1).split('\n');
+    expect(r.fit.value.residuals.flags[7] & IN_FIT).toBe(0);
+    const csv = residualCsv(r.fit.value.residuals, 'um', 1).split('\n');
     expect(csv[8].startsWith('8,0,')).toBe(true);
     expect(csv[1].startsWith('1,1,')).toBe(true);
   });
 
   it('leaves an unknown leave-one-out residual empty', () => {
-    expect(residualCsv([row('P1')], 'mm', 2).split('\n')[1].endsWith(',')).toBe(true);
+    expect(residualCsv(rows(['P1']), 'mm', 2).split('\n')[1].endsWith(',')).toBe(true);
   });
 });
 
@@ -166,8 +191,8 @@ describe('resultJson', () => {
     expect(JSON.parse(resultJson(s, solved, pairing, meta)).frames.a).toBe('</script><b>"A"</b>\n🛰');
   });
 
-  it('writes an unknown leave-one-out residual and a scale σ of a fixed-scale fit as null', () => {
-    const r = createEngine()({ ...example, model: 'rigid' });
+  it('writes an unknown leave-one-out residual and a scale σ of a fixed-scale fit as null', async () => {
+    const r = await createEngine()({ ...example, model: 'rigid' });
     if (!r.fit?.ok || !r.pairing?.ok) throw new Error('no fit');
     const d = JSON.parse(resultJson(example, r.fit.value, r.pairing.value, meta));
     expect(d.model.parameters).toBe(6);
@@ -206,6 +231,11 @@ describe('inputHash', () => {
     const hashes = changed.map(inputHash);
     for (const x of hashes) expect(x).not.toBe(h);
     expect(new Set(hashes).size).toBe(hashes.length);
+    // One hasher used for them all (its per-text cache warm) gives the same hashes.
+    const shared = hasher();
+    expect(shared(example)).toBe(h);
+    expect(changed.map(shared)).toEqual(hashes);
+    expect(shared(example)).toBe(h);
   });
 
   it('does not change with names, display options or the order of exclusions', () => {
