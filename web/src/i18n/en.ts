@@ -175,10 +175,9 @@ const ui = {
   'residuals.sortBy': 'Sort by {column}',
   'residuals.exportCsv': 'Download residuals (CSV)',
   'residuals.exportJson': 'Download result (JSON)',
-  'residuals.truncated': 'Showing the first {shown} of {count} rows (in the current order); the exports hold every point.',
   'residuals.excludedMark': 'excluded',
   'residuals.overTolerance': 'over tolerance',
-  'residuals.printNote': 'The printed table lists the first {shown} of {count} points in the table’s order; the CSV export holds every point.',
+  'residuals.printNote': 'The printed table lists the first {shown} of {count} points in the table\'s order; the CSV export holds every point.',
 
   'chart.title': 'Per-axis errors',
   'chart.axis': 'Error ({unit})',

@@ -176,7 +176,6 @@ export const zh: Catalogue = {
   'residuals.sortBy': '按 {column} 排序',
   'residuals.exportCsv': '下载残差 (CSV)',
   'residuals.exportJson': '下载结果 (JSON)',
-  'residuals.truncated': '仅显示前 {shown} 行（共 {count} 行，按当前排序）；导出文件包含全部点。',
   'residuals.excludedMark': '已剔除',
   'residuals.overTolerance': '超差',
   'residuals.printNote': '打印的表格按表中排序列出前 {shown} 个点（共 {count} 个）；CSV 导出文件包含全部点。',

@@ -81,10 +81,17 @@ function output(c: Ctx): HTMLElement {
       m.missing.length ? h('li', {}, t('compare.missing', { name: m.name, ids: m.missing.join(', ') })) : null,
     ]).filter((x): x is HTMLLIElement => x !== null),
   ];
-  const ids = result.pairing.value.pairs.map((p) => p.id);
+  // Per method its residuals as columns in the residual unit; IDs and the in-fit flags are the
+  // fit's (its points over the tolerance are judged per chart, from the method's own |d|).
+  const { ids, flags } = fit.residuals;
   const sets: ChartData[] = cmp.methods.map((m) => {
-    const col = (k: number) => Float64Array.from(ids, (_, i) => m.residuals[3 * i + k] * factor);
-    return { ids, dx: col(0), dy: col(1), dz: col(2), inFit: fit.report.inFit };
+    const n = ids.ends.length;
+    const col = (k: number) => {
+      const out = new Float64Array(n);
+      for (let i = 0; i < n; i++) out[i] = m.residuals[3 * i + k] * factor;
+      return out;
+    };
+    return { ids, dx: col(0), dy: col(1), dz: col(2), flags };
   });
   const range = chartRange(sets, result.tolerance);
   const charts = cmp.methods.map((m, i) => errorChart(t, sets[i], { title: methodLabel(t, m), unit, tolerance: result.tolerance, decimals: dec, range }, `compare-chart-${i}`));
