@@ -1,12 +1,19 @@
 //! The common-point fit: one pass to gather the moments, a closed-form solve, one residual pass,
 //! then the statistics, the parameter uncertainties and the per-point diagnostics.
+//!
+//! [`fit`] returns everything at once. For large inputs, [`fit_into`] writes the per-point
+//! results into vectors the caller keeps between fits and defers the leave-one-out residuals to
+//! [`FitState::leave_one_out`], which computes them for any range of points, so a caller can run
+//! them in chunks with progress between. Both share one code path: the results are the same bits.
+
+use core::ops::Range;
 
 use nalgebra::Vector3;
 
 use crate::diagnostics::{duplicates, leave_one_out};
 use crate::error::check_finite;
-use crate::moments::accumulate;
-use crate::solve::solve;
+use crate::moments::{accumulate, Moments};
+use crate::solve::{solve, Solution};
 use crate::statistics::{distance, Accumulator};
 use crate::uncertainty::uncertainty;
 use crate::warning::LARGE_SCALE_PPM;
@@ -84,6 +91,136 @@ impl Fit {
     }
 }
 
+/// Per-point results of [`fit_into`], in input order. Keep one and pass it to every fit: its
+/// vectors are cleared and refilled, so their memory is reused rather than allocated again.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FitOutputs {
+    /// Every point of B carried into A, used in the fit or not.
+    pub transformed: Vec<[f64; 3]>,
+    /// Residuals `e_i = b′_i − a_i` of every point.
+    pub residuals: Vec<[f64; 3]>,
+    /// `|d| = |e_i|` of every point (the same bits as [`distance`]).
+    pub distances: Vec<f64>,
+    /// Whether each point was in the fit (weight > 0).
+    pub in_fit: Vec<bool>,
+}
+
+/// Everything of a [`Fit`] but its per-point vectors, plus the [`FitState`] that later
+/// per-point work (leave-one-out by chunks, the duplicate check) starts from.
+#[derive(Clone, Debug)]
+pub struct FitSummary {
+    /// The model fitted.
+    pub model: Model,
+    /// The transform `a = S·R·b + T`.
+    pub transform: Similarity,
+    /// Statistics over the points in the fit.
+    pub used: Statistics,
+    /// Statistics over all points, in the fit or not.
+    pub all: Statistics,
+    /// Redundancy `r = 3n − p` over the `n` points in the fit.
+    pub redundancy: usize,
+    /// A-posteriori standard deviation of unit weight, `σ0 = √(Σ w_i|e_i|² / r)`.
+    pub sigma0: f64,
+    /// Standard deviations of the parameters.
+    pub uncertainty: Uncertainty,
+    /// The same warnings as [`fit`] gives with the same options.
+    pub warnings: Vec<Warning>,
+    /// The fitted moments and solution.
+    pub state: FitState,
+}
+
+/// What a fit keeps for per-point work after it: the centred moments of the points in the fit
+/// and the solved transform. Leave-one-out residuals are rank-one downdates of these moments, so
+/// they can be computed for any range of points, in chunks, long after the fit.
+#[derive(Clone, Debug)]
+pub struct FitState {
+    moments: Moments,
+    solution: Solution,
+    model: Model,
+    points: usize,
+}
+
+impl FitState {
+    /// The number of common points fitted.
+    pub fn points(&self) -> usize {
+        self.points
+    }
+
+    /// Leave-one-out `|d|` of the points in `range`, exactly (bit for bit) as [`fit`] computes
+    /// them for [`Fit::leave_one_out`]: `None` where the other points cannot be fitted.
+    ///
+    /// `a`, `b` and `weights` must be the lists this state was fitted to, and `residuals` the
+    /// fit's residuals ([`FitOutputs::residuals`]); only their lengths can be checked. Each point
+    /// costs one 3×3 SVD, about a microsecond, so call it by chunks to report progress.
+    ///
+    /// ```
+    /// use procrustes::{fit, fit_into, FitOptions, FitOutputs};
+    /// let b = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0], [1.0, 1.0, 1.0]];
+    /// let mut a = b;
+    /// a[4][2] += 0.01;
+    /// let options = FitOptions { diagnostics_limit: 0, ..Default::default() };
+    /// let mut out = FitOutputs::default();
+    /// let s = fit_into(&a, &b, &options, &mut out)?;
+    /// let first = s.state.leave_one_out(&a, &b, None, &out.residuals, 0..2).unwrap();
+    /// let rest = s.state.leave_one_out(&a, &b, None, &out.residuals, 2..5).unwrap();
+    /// let whole = fit(&a, &b, &FitOptions::default())?.leave_one_out.unwrap();
+    /// assert_eq!([first, rest].concat(), whole);
+    /// # Ok::<(), procrustes::Error>(())
+    /// ```
+    ///
+    /// Returns `None` (and computes nothing) when `range` is not within `0..points()` or a list
+    /// does not have `points()` entries.
+    pub fn leave_one_out(
+        &self,
+        a: &[[f64; 3]],
+        b: &[[f64; 3]],
+        weights: Option<&[f64]>,
+        residuals: &[[f64; 3]],
+        range: Range<usize>,
+    ) -> Option<Vec<Option<f64>>> {
+        let n = self.points;
+        let fits = |len: usize| len == n;
+        if !(fits(a.len()) && fits(b.len()) && fits(residuals.len()))
+            || weights.is_some_and(|w| !fits(w.len()))
+            || range.start > range.end
+            || range.end > n
+        {
+            return None;
+        }
+        let weight = |i: usize| weights.map_or(1.0, |w| w[i]);
+        Some(leave_one_out(
+            a,
+            b,
+            weight,
+            &self.moments,
+            self.model,
+            residuals,
+            range,
+        ))
+    }
+
+    /// The duplicate-point warnings [`fit`] gives when diagnostics run: pairs of points in the
+    /// fit with identical coordinates, frame B first, then A, at most 5 per frame. Expected
+    /// O(n): a hash pass finds the repeated points and only those are sorted.
+    ///
+    /// Returns `None` when a list does not have `points()` entries.
+    pub fn duplicates(
+        &self,
+        a: &[[f64; 3]],
+        b: &[[f64; 3]],
+        weights: Option<&[f64]>,
+    ) -> Option<Vec<Warning>> {
+        let n = self.points;
+        if a.len() != n || b.len() != n || weights.is_some_and(|w| w.len() != n) {
+            return None;
+        }
+        let in_fit: Vec<bool> = (0..n).map(|i| weights.map_or(1.0, |w| w[i]) > 0.0).collect();
+        let mut warnings = duplicates(b, Frame::B, &in_fit);
+        warnings.extend(duplicates(a, Frame::A, &in_fit));
+        Some(warnings)
+    }
+}
+
 /// Fits the transform that carries the points of B onto the common points of A, `B → A`.
 ///
 /// Row `i` of `a` and of `b` is the same physical point.
@@ -96,6 +233,63 @@ impl Fit {
 ///   that does not fix a rotation;
 /// - [`Error::Numerical`] when a run-time check of the linear algebra fails.
 pub fn fit(a: &[[f64; 3]], b: &[[f64; 3]], options: &FitOptions<'_>) -> Result<Fit, Error> {
+    let mut out = FitOutputs::default();
+    let s = fit_core(a, b, options, &mut out, false)?;
+    let leave_one_out = (a.len() <= options.diagnostics_limit)
+        .then(|| {
+            s.state
+                .leave_one_out(a, b, options.weights, &out.residuals, 0..a.len())
+        })
+        .flatten();
+    let FitOutputs {
+        transformed,
+        residuals,
+        in_fit,
+        ..
+    } = out;
+    Ok(Fit {
+        model: s.model,
+        transform: s.transform,
+        transformed,
+        residuals,
+        in_fit,
+        leave_one_out,
+        used: s.used,
+        all: s.all,
+        redundancy: s.redundancy,
+        sigma0: s.sigma0,
+        uncertainty: s.uncertainty,
+        warnings: s.warnings,
+    })
+}
+
+/// [`fit`] without the leave-one-out residuals, writing the per-point results into `out` (and
+/// `|d|` too): for large inputs whose memory is kept between fits. The transform, the residuals,
+/// the statistics and the warnings are bit for bit those of [`fit`] with the same options; the
+/// leave-one-out residuals come from [`FitState::leave_one_out`], for any range of points.
+///
+/// With `diagnostics_limit` below the number of points the warnings say that the diagnostics
+/// were skipped, as [`fit`]'s do; [`FitState::duplicates`] and [`FitState::leave_one_out`] then
+/// give them later, at any size.
+///
+/// # Errors
+/// As [`fit`].
+pub fn fit_into(
+    a: &[[f64; 3]],
+    b: &[[f64; 3]],
+    options: &FitOptions<'_>,
+    out: &mut FitOutputs,
+) -> Result<FitSummary, Error> {
+    fit_core(a, b, options, out, true)
+}
+
+fn fit_core(
+    a: &[[f64; 3]],
+    b: &[[f64; 3]],
+    options: &FitOptions<'_>,
+    out: &mut FitOutputs,
+    with_distances: bool,
+) -> Result<FitSummary, Error> {
     let n = a.len();
     if n != b.len() {
         return Err(Error::LengthMismatch { a: n, b: b.len() });
@@ -121,9 +315,22 @@ pub fn fit(a: &[[f64; 3]], b: &[[f64; 3]], options: &FitOptions<'_>) -> Result<F
 
     let (oa, ob) = (m.origin_a, m.origin_b);
     let sr = t.rotation * t.scale;
-    let mut transformed = Vec::with_capacity(n);
-    let mut residuals = Vec::with_capacity(n);
-    let mut in_fit = Vec::with_capacity(n);
+    let FitOutputs {
+        transformed,
+        residuals,
+        distances,
+        in_fit,
+    } = out;
+    for v in [&mut *transformed, &mut *residuals] {
+        v.clear();
+        v.reserve_exact(n);
+    }
+    in_fit.clear();
+    in_fit.reserve_exact(n);
+    distances.clear();
+    if with_distances {
+        distances.reserve_exact(n);
+    }
     let (mut used_stats, mut all_stats) = (Accumulator::default(), Accumulator::default());
     let mut weighted_sq = 0.0;
     for (i, (pa, pb)) in a.iter().zip(b).enumerate() {
@@ -137,6 +344,9 @@ pub fn fit(a: &[[f64; 3]], b: &[[f64; 3]], options: &FitOptions<'_>) -> Result<F
         }
         in_fit.push(w > 0.0);
         transformed.push((pred + oa).into());
+        if with_distances {
+            distances.push(distance(&e));
+        }
         residuals.push(e);
     }
     let all = all_stats.finish();
@@ -159,31 +369,31 @@ pub fn fit(a: &[[f64; 3]], b: &[[f64; 3]], options: &FitOptions<'_>) -> Result<F
     if t.scale_ppm().abs() > LARGE_SCALE_PPM {
         warnings.push(Warning::LargeScale { ppm: t.scale_ppm() });
     }
-    let leave_one_out = if n <= options.diagnostics_limit {
-        warnings.extend(duplicates(b, Frame::B, &in_fit));
-        warnings.extend(duplicates(a, Frame::A, &in_fit));
-        Some(leave_one_out(a, b, weight, &m, model, &residuals))
+    if n <= options.diagnostics_limit {
+        warnings.extend(duplicates(b, Frame::B, in_fit));
+        warnings.extend(duplicates(a, Frame::A, in_fit));
     } else {
         warnings.push(Warning::DiagnosticsSkipped {
             points: n,
             limit: options.diagnostics_limit,
         });
-        None
-    };
+    }
 
-    Ok(Fit {
+    Ok(FitSummary {
         model,
         transform: t,
         used: used_stats.finish(),
         all,
-        transformed,
-        residuals,
-        in_fit,
-        leave_one_out,
         redundancy,
         sigma0,
         uncertainty,
         warnings,
+        state: FitState {
+            moments: m,
+            solution,
+            model,
+            points: n,
+        },
     })
 }
 
