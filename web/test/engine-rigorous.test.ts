@@ -6,12 +6,13 @@
 import { describe, expect, it } from 'vitest';
 import paper from '../src/example/wang2014.json';
 import { exampleState } from '../src/app/example';
-import { othersCsv, resultJson } from '../src/app/exports';
+import { othersCsv, resultJson } from '../src/engine/exports';
 import { createEngine, type Result, type Solved } from '../src/engine/pipeline';
 import { translator } from '../src/i18n/i18n';
 import { readSession, toSession } from '../src/state/session';
 import { decodeShare, encodeShare } from '../src/state/share';
 import { emptyUncertainty, PARAMETERS, type AppState, type FrameUncertainty } from '../src/state/state';
+import { othersOf, rowsOf } from './columns';
 
 const example = (): AppState => exampleState(translator('en'));
 const meta = { tool: 't', version: '1', created: '2026-01-01T00:00:00Z', inputHash: 'abc' };
@@ -35,7 +36,7 @@ function withLocks(s: AppState, held: Partial<Record<(typeof PARAMETERS)[number]
 }
 
 /** Closed-form residuals of the paper (B′ − A, mm) and Σ|e|². */
-const closed = solvedOf(createEngine()(example()));
+const closed = solvedOf(await createEngine()(example()));
 const sumSq = Array.from(closed.report.residuals).reduce((s, v) => s + v * v, 0);
 /** χ²_{0.95}(20), from tables. */
 const CHI2_95_20 = 31.410432844230918;
@@ -54,7 +55,7 @@ describe('no σ and no locks: the closed form is shown, the unit-weight adjustme
     t.translation.forEach((v, i) => expect(Math.abs(v - paper.independent.translation[i])).toBeLessThan(1e-6));
     expect(Math.round(s.report.used.meanError * 1e4) / 10).toBe(17.1);
     // The closed form keeps its leave-one-out residuals, which the adjustment does not carry.
-    expect(s.rows.every((q) => Number.isFinite(q.loo))).toBe(true);
+    expect(rowsOf(s).every((q) => Number.isFinite(q.loo))).toBe(true);
     expect(s.report.redundancy).toBe(20);
   });
 
@@ -71,7 +72,7 @@ describe('no σ and no locks: the closed form is shown, the unit-weight adjustme
 
   it('rows carry w, T/Tcrit and MDB; w is externally studentized with unit weights', () => {
     const a = rig.report;
-    s.rows.forEach((q, i) => {
+    rowsOf(s).forEach((q, i) => {
       expect(Number.isFinite(q.w) && Number.isFinite(q.test) && Number.isFinite(q.mdb)).toBe(true);
       // u = e/√r_i (unit weights: Q_ê = diag of the redundancy numbers), over the leave-one-out
       // σ̂_(i) = √((Ω − u²)/(r − 1)), Ω = Σ|e|² from the closed form.
@@ -86,19 +87,20 @@ describe('no σ and no locks: the closed form is shown, the unit-weight adjustme
       expect(q.rejected).toBe(false);
     });
     // MDB in µm: rows are in the residual unit, the report in mm.
-    expect(rel(s.rows[0].mdb, a.tests.mdb3[0] * 1000)).toBeLessThan(1e-12);
+    expect(rel(rowsOf(s)[0].mdb, a.tests.mdb3[0] * 1000)).toBeLessThan(1e-12);
   });
 
-  it('the verdict has no global test (σ0 unknown) but the outlier rule', () => {
-    const v = createEngine()(example()).verdict!;
+  it('the verdict has no global test (σ0 unknown) but the outlier rule', async () => {
+    const v = (await createEngine()(example())).verdict!;
     expect(v.rules.map((r) => r.code)).toEqual(['max_d', 'outliers']);
     expect(v.passed).toBe(true);
   });
 });
 
+const isotropicRun = await createEngine()(withUncertainty(example(), 0, { kind: 'isotropic', sigma: '20', unit: 'µm' }));
+
 describe('isotropic σ in A, B exact', () => {
-  const state = withUncertainty(example(), 0, { kind: 'isotropic', sigma: '20', unit: 'µm' });
-  const r = createEngine()(state);
+  const r = isotropicRun;
   const s = solvedOf(r);
 
   it('shows the closed form\'s transform to 1e-12, from the adjustment', () => {
@@ -110,7 +112,7 @@ describe('isotropic σ in A, B exact', () => {
     t.translation.forEach((v, i) => expect(rel(v, c.translation[i])).toBeLessThan(1e-12));
     t.rotation.forEach((v, i) => expect(Math.abs(v - c.rotation[i])).toBeLessThan(1e-12));
     // The adjustment's rows carry no leave-one-out residuals.
-    expect(s.rows.every((q) => Number.isNaN(q.loo))).toBe(true);
+    expect(rowsOf(s).every((q) => Number.isNaN(q.loo))).toBe(true);
   });
 
   it('makes the global test: Ω = Σ|e|²/σ², χ²(20) at 5 %', () => {
@@ -125,8 +127,8 @@ describe('isotropic σ in A, B exact', () => {
     expect(rule).toMatchObject({ passed: true, value: g.omega, limit: g.critical });
   });
 
-  it('a σ of 10 µm fails it: Ω ≈ 79 > 31.4', () => {
-    const r10 = createEngine()(withUncertainty(example(), 0, { kind: 'isotropic', sigma: '0.01', unit: 'mm' }));
+  it('a σ of 10 µm fails it: Ω ≈ 79 > 31.4', async () => {
+    const r10 = await createEngine()(withUncertainty(example(), 0, { kind: 'isotropic', sigma: '0.01', unit: 'mm' }));
     const g = solvedOf(r10).rigorous!.report.global;
     expect(rel(g.omega, sumSq / 0.01 ** 2)).toBeLessThan(1e-9);
     expect(g.passed).toBe(false);
@@ -135,8 +137,10 @@ describe('isotropic σ in A, B exact', () => {
   });
 });
 
+const levelledRun = await createEngine()(withLocks(example(), { ex: '0', ey: '' }));
+
 describe('a levelled lock: εX = εY = 0', () => {
-  const s = solvedOf(createEngine()(withLocks(example(), { ex: '0', ey: '' })));
+  const s = solvedOf(levelledRun);
   const adj = s.rigorous!.report;
 
   it('holds the angles exactly and the redundancy grows by 2', () => {
@@ -178,9 +182,11 @@ describe('a levelled lock: εX = εY = 0', () => {
   });
 });
 
+const tracker = { kind: 'instrument' as const, distanceA: '15', distanceB: '6', angleH: '1', angleV: '1', angleUnit: 'arcsec' as const };
+const trackerRun = await createEngine()(withUncertainty(withUncertainty(example(), 0, tracker), 1, tracker));
+
 describe('a tracker instrument model in both frames', () => {
-  const tracker = { kind: 'instrument' as const, distanceA: '15', distanceB: '6', angleH: '1', angleV: '1', angleUnit: 'arcsec' as const };
-  const r = createEngine()(withUncertainty(withUncertainty(example(), 0, tracker), 1, tracker));
+  const r = trackerRun;
   const s = solvedOf(r);
 
   it('moves the scale by a small amount, within its σ', () => {
@@ -199,9 +205,9 @@ describe('a tracker instrument model in both frames', () => {
     expect(codes).toEqual(expect.arrayContaining(['global_test', 'outliers']));
   });
 
-  it('the same model in a different angle unit gives the same result (1 arcsec = 4.8481 µrad)', () => {
+  it('the same model in a different angle unit gives the same result (1 arcsec = 4.8481 µrad)', async () => {
     const urad = { ...tracker, angleH: String((Math.PI / 648000) * 1e6), angleV: String((Math.PI / 648000) * 1e6), angleUnit: 'µrad' as const };
-    const u = solvedOf(createEngine()(withUncertainty(withUncertainty(example(), 0, urad), 1, urad)));
+    const u = solvedOf(await createEngine()(withUncertainty(withUncertainty(example(), 0, urad), 1, urad)));
     expect(rel(u.report.transform.scale, s.report.transform.scale)).toBeLessThan(1e-12);
   });
 });
@@ -209,81 +215,81 @@ describe('a tracker instrument model in both frames', () => {
 describe('field errors, by code', () => {
   const iso = (sigma: string) => withUncertainty(example(), 0, { kind: 'isotropic', sigma });
 
-  it.each(['0', '-1', 'abc', ''])('σ %j is uncertainty_field, shown as the result', (sigma) => {
-    const r = createEngine()(iso(sigma));
+  it.each(['0', '-1', 'abc', ''])('σ %j is uncertainty_field, shown as the result', async (sigma) => {
+    const r = await createEngine()(iso(sigma));
     expect(r.fit?.ok).toBe(false);
     if (r.fit?.ok !== false) return;
     expect(r.fit.error.code).toBe('uncertainty_field');
     expect(r.fit.error.details).toMatchObject({ field: 'sigma', text: sigma, frame: 'A' });
   });
 
-  it('an instrument angle of 0 names its field and frame B', () => {
-    const r = createEngine()(withUncertainty(example(), 1, { kind: 'instrument', distanceA: '10', angleH: '0', angleV: '1' }));
+  it('an instrument angle of 0 names its field and frame B', async () => {
+    const r = await createEngine()(withUncertainty(example(), 1, { kind: 'instrument', distanceA: '10', angleH: '0', angleV: '1' }));
     expect(r.fit?.ok === false && r.fit.error).toMatchObject({ code: 'uncertainty_field', details: { field: 'angleH', frame: 'B' } });
   });
 
-  it('a lock value "x" is lock_value, and a scale held at 0', () => {
+  it('a lock value "x" is lock_value, and a scale held at 0', async () => {
     for (const [held, parameter] of [[{ ex: 'x' }, 'ex'], [{ s: '0' }, 's']] as const) {
-      const r = createEngine()(withLocks(example(), held));
+      const r = await createEngine()(withLocks(example(), held));
       expect(r.fit?.ok === false && r.fit.error).toMatchObject({ code: 'lock_value', details: { parameter } });
     }
   });
 
-  it('an unknown centre point is centre_unknown: the result when asked for, a note otherwise', () => {
+  it('an unknown centre point is centre_unknown: the result when asked for, a note otherwise', async () => {
     const centre = { kind: 'point' as const, point: 'nope' };
-    const asked = createEngine()({ ...withLocks(example(), { tx: '' }), centre });
+    const asked = await createEngine()({ ...withLocks(example(), { tx: '' }), centre });
     expect(asked.fit?.ok === false && asked.fit.error).toMatchObject({ code: 'centre_unknown', details: { id: 'nope' } });
-    const quiet = createEngine()({ ...example(), centre });
+    const quiet = await createEngine()({ ...example(), centre });
     expect(quiet.fit?.ok).toBe(true);
     expect(quiet.rigorousError).toMatchObject({ code: 'centre_unknown' });
     // The closed form is shown in its place, without tests.
     const s = solvedOf(quiet);
     expect(s.rigorous).toBeNull();
-    expect(s.rows.every((q) => Number.isNaN(q.w) && Number.isNaN(q.test))).toBe(true);
+    expect(rowsOf(s).every((q) => Number.isNaN(q.w) && Number.isNaN(q.test))).toBe(true);
     expect(s.report.transform.scale).toBe(closed.report.transform.scale);
     // A known point is fine.
-    expect(createEngine()({ ...withLocks(example(), { tx: '' }), centre: { kind: 'point', point: '5' } }).fit?.ok).toBe(true);
+    expect((await createEngine()({ ...withLocks(example(), { tx: '' }), centre: { kind: 'point', point: '5' } })).fit?.ok).toBe(true);
   });
 
-  it.each([['alpha', '0'], ['alpha', '100'], ['alpha0', '-1'], ['beta', 'abc']])('%s %j is test_level', (field, text) => {
+  it.each([['alpha', '0'], ['alpha', '100'], ['alpha0', '-1'], ['beta', 'abc']])('%s %j is test_level', async (field, text) => {
     const statistics = { ...example().statistics, [field]: text };
-    const quiet = createEngine()({ ...example(), statistics });
+    const quiet = await createEngine()({ ...example(), statistics });
     expect(quiet.fit?.ok).toBe(true);
     expect(quiet.rigorousError).toMatchObject({ code: 'test_level', details: { field, text } });
-    const asked = createEngine()({ ...iso('20'), statistics });
+    const asked = await createEngine()({ ...iso('20'), statistics });
     expect(asked.fit?.ok === false && asked.fit.error).toMatchObject({ code: 'test_level', details: { field, text } });
   });
 
-  it('a level just inside the range is accepted', () => {
-    for (const alpha of ['0.001', '99.9']) expect(createEngine()({ ...example(), statistics: { ...example().statistics, alpha } }).rigorousError).toBeNull();
+  it('a level just inside the range is accepted', async () => {
+    for (const alpha of ['0.001', '99.9']) expect((await createEngine()({ ...example(), statistics: { ...example().statistics, alpha } })).rigorousError).toBeNull();
   });
 });
 
 describe('verdict rules at their limits', () => {
-  const verdictOf = (s: AppState) => createEngine()(s).verdict;
-  const rule = (s: AppState, code: string) => verdictOf(s)?.rules.find((x) => x.code === code);
+  const verdictOf = async (s: AppState) => (await createEngine()(s)).verdict;
+  const rule = async (s: AppState, code: string) => (await verdictOf(s))?.rules.find((x) => x.code === code);
   // The closed form's figures in µm (residual unit), as the verdict sees them.
   const maxD = closed.report.used.maxDistance * 1000;
   const m = closed.report.used.meanError * 1000;
   const below = (v: number) => v * (1 - 1e-9);
 
-  it('max_d: passes at |d|max, fails just below', () => {
-    expect(rule({ ...example(), tolerance: { text: String(maxD), unit: 'µm' } }, 'max_d')).toMatchObject({ passed: true, value: maxD, point: 7 });
-    expect(rule({ ...example(), tolerance: { text: String(below(maxD)), unit: 'µm' } }, 'max_d')?.passed).toBe(false);
+  it('max_d: passes at |d|max, fails just below', async () => {
+    expect(await rule({ ...example(), tolerance: { text: String(maxD), unit: 'µm' } }, 'max_d')).toMatchObject({ passed: true, value: maxD, point: 7 });
+    expect((await rule({ ...example(), tolerance: { text: String(below(maxD)), unit: 'µm' } }, 'max_d'))?.passed).toBe(false);
     // The tolerance in mm is compared in the residual unit.
-    expect(rule({ ...example(), tolerance: { text: String(below(maxD) / 1000), unit: 'mm' } }, 'max_d')?.passed).toBe(false);
-    expect(rule({ ...example(), tolerance: { text: '0', unit: 'µm' } }, 'max_d')).toBeUndefined();
+    expect((await rule({ ...example(), tolerance: { text: String(below(maxD) / 1000), unit: 'mm' } }, 'max_d'))?.passed).toBe(false);
+    expect(await rule({ ...example(), tolerance: { text: '0', unit: 'µm' } }, 'max_d')).toBeUndefined();
   });
 
-  it('mean_error: passes at M, fails just below; empty is no rule', () => {
+  it('mean_error: passes at M, fails just below; empty is no rule', async () => {
     const v = (text: string) => rule({ ...example(), verdict: { meanError: text, barRatio: '' } }, 'mean_error');
-    expect(v(String(m))).toMatchObject({ passed: true, value: m });
-    expect(v(String(below(m)))?.passed).toBe(false);
-    expect(v('')).toBeUndefined();
+    expect(await v(String(m))).toMatchObject({ passed: true, value: m });
+    expect((await v(String(below(m))))?.passed).toBe(false);
+    expect(await v('')).toBeUndefined();
     expect(Math.round(m * 10) / 10).toBe(17.1);
   });
 
-  it('bar: the largest bar error over its uncertainty, passing at the ratio', () => {
+  it('bar: the largest bar error over its uncertainty, passing at the ratio', async () => {
     const nominal = 1001.573;
     const offsets = [-0.02, 0, 0.015];
     const text = offsets
@@ -296,14 +302,14 @@ describe('verdict rules at their limits', () => {
     const S = closed.report.transform.scale;
     const ratio = Math.max(...offsets.map((d) => Math.abs((nominal + d) * S - nominal))) / 0.005;
     const base = { ...example(), bars: { text, nominal: String(nominal), uncertainty: '0.005' } };
-    const at = rule({ ...base, verdict: { meanError: '', barRatio: String(ratio) } }, 'bar')!;
+    const at = (await rule({ ...base, verdict: { meanError: '', barRatio: String(ratio) } }, 'bar'))!;
     expect(at.passed).toBe(true);
     expect(rel(at.value, ratio)).toBeLessThan(1e-6);
-    expect(rule({ ...base, verdict: { meanError: '', barRatio: String(ratio * 0.999) } }, 'bar')?.passed).toBe(false);
+    expect((await rule({ ...base, verdict: { meanError: '', barRatio: String(ratio * 0.999) } }, 'bar'))?.passed).toBe(false);
   });
 
-  it('global_test: the verdict fails with it (outliers: under data snooping below)', () => {
-    const v = verdictOf(withUncertainty(example(), 0, { kind: 'isotropic', sigma: '10' }))!;
+  it('global_test: the verdict fails with it (outliers: under data snooping below)', async () => {
+    const v = (await verdictOf(withUncertainty(example(), 0, { kind: 'isotropic', sigma: '10' })))!;
     expect(v.passed).toBe(false);
     const g = v.rules.find((x) => x.code === 'global_test')!;
     expect(g.value).toBeGreaterThan(g.limit);
@@ -311,8 +317,8 @@ describe('verdict rules at their limits', () => {
 });
 
 describe('other points carried into A get σ', () => {
-  const others = (text: string, s = example()) => {
-    const r = createEngine()({ ...s, otherPoints: text });
+  const others = async (text: string, s = example()) => {
+    const r = await createEngine()({ ...s, otherPoints: text });
     if (!r.others?.ok) throw new Error(JSON.stringify(r.others));
     return r.others.value;
   };
@@ -320,16 +326,16 @@ describe('other points carried into A get σ', () => {
   const own = 0.02;
   const withOwn = `id,x,y,z,sx,sy,sz\nQ1,100,200,300,${own},${own},${own}\nQ2,-2000,4000,-500,${own},${own},${own}\n`;
 
-  it('from the unit-weight adjustment, and the CSV has σ columns', () => {
-    const p = others(plain);
-    expect(p.every((q) => q.sigma.every((v) => Number.isFinite(v) && v > 0))).toBe(true);
+  it('from the unit-weight adjustment, and the CSV has σ columns', async () => {
+    const p = await others(plain);
+    expect(othersOf(p).every((q) => q.sigma.every((v) => Number.isFinite(v) && v > 0))).toBe(true);
     // Far from the common points' centroid they are less well known than σ̂0/√n.
     expect(othersCsv(p, 4).split('\n')[0]).toBe('id,x,y,z,sx,sy,sz');
   });
 
-  it('grow with the point\'s own σ: σ² adds S²·σ_own² on each axis', () => {
-    const p = others(plain);
-    const q = others(withOwn);
+  it('grow with the point\'s own σ: σ² adds S²·σ_own² on each axis', async () => {
+    const p = othersOf(await others(plain));
+    const q = othersOf(await others(withOwn));
     const S = closed.report.transform.scale;
     p.forEach((x, i) => {
       expect(q[i].xyz).toEqual(x.xyz);
@@ -340,9 +346,9 @@ describe('other points carried into A get σ', () => {
     });
   });
 
-  it('without the adjustment there is no σ, and the CSV has none', () => {
-    const p = others(plain, { ...example(), statistics: { ...example().statistics, alpha: '0' } });
-    expect(p.every((q) => q.sigma.every(Number.isNaN))).toBe(true);
+  it('without the adjustment there is no σ, and the CSV has none', async () => {
+    const p = await others(plain, { ...example(), statistics: { ...example().statistics, alpha: '0' } });
+    expect(othersOf(p).every((q) => q.sigma.every(Number.isNaN))).toBe(true);
     expect(othersCsv(p, 4).split('\n')[0]).toBe('id,x,y,z');
   });
 });
@@ -352,16 +358,16 @@ describe('data snooping on a planted 1 mm bump', () => {
   const textA = ['point, x, y, z', ...bumped.map((p, i) => [paper.ids[i], ...p.map((c) => c.toFixed(4))].join(', '))].join('\n') + '\n';
   const base = { ...example(), frames: [{ ...example().frames[0], text: textA }, example().frames[1]] };
 
-  it('without snooping the bumped point is rejected but kept', () => {
-    const s = solvedOf(createEngine()(base));
-    expect(s.rows[4].rejected).toBe(true);
-    expect(s.rows[4].test).toBeGreaterThan(1);
+  it('without snooping the bumped point is rejected but kept', async () => {
+    const s = solvedOf(await createEngine()(base));
+    expect(rowsOf(s)[4].rejected).toBe(true);
+    expect(rowsOf(s)[4].test).toBeGreaterThan(1);
     expect(s.rigorous!.report.tests.largest).toBe(4);
-    expect(s.rows[4].inFit).toBe(true);
+    expect(rowsOf(s)[4].inFit).toBe(true);
   });
 
-  it('with a stated σ the verdict fails on the outlier rule, naming the point', () => {
-    const r = createEngine()(withUncertainty(base, 0, { kind: 'isotropic', sigma: '20' }));
+  it('with a stated σ the verdict fails on the outlier rule, naming the point', async () => {
+    const r = await createEngine()(withUncertainty(base, 0, { kind: 'isotropic', sigma: '20' }));
     const o = r.verdict!.rules.find((x) => x.code === 'outliers')!;
     // σ0 known and one pass of tests: the 1 mm bump, smeared over the fit, rejects others too
     // (snooping is what isolates it); the largest test is still the bumped point.
@@ -369,22 +375,22 @@ describe('data snooping on a planted 1 mm bump', () => {
     expect(o.value).toBeGreaterThanOrEqual(1);
     expect(r.verdict!.passed).toBe(false);
     // The clean data pass the same rule.
-    const clean = createEngine()(withUncertainty(example(), 0, { kind: 'isotropic', sigma: '20' }));
+    const clean = await createEngine()(withUncertainty(example(), 0, { kind: 'isotropic', sigma: '20' }));
     expect(clean.verdict!.rules.find((x) => x.code === 'outliers')).toMatchObject({ passed: true, value: 0 });
   });
 
-  it('snooping takes it out, logs it, and ends clean', () => {
-    const r = createEngine()({ ...base, statistics: { ...base.statistics, snooping: true } });
+  it('snooping takes it out, logs it, and ends clean', async () => {
+    const r = await createEngine()({ ...base, statistics: { ...base.statistics, snooping: true } });
     const s = solvedOf(r);
     const adj = s.rigorous!.report;
     expect(s.rigorous!.primary).toBe(true);
     expect(adj.snooping.filter((x) => x.removed).map((x) => x.point)).toEqual([4]);
     expect(adj.snoopEnd).toBe('clean');
-    expect(s.rows[4].inFit).toBe(false);
-    expect(s.rows.filter((q) => q.inFit)).toHaveLength(8);
+    expect(rowsOf(s)[4].inFit).toBe(false);
+    expect(rowsOf(s).filter((q) => q.inFit)).toHaveLength(8);
     expect(adj.redundancy).toBe(17);
     // The bump shows in the point's residual once it is out of the fit: about −1 mm in x.
-    expect(s.rows[4].dx).toBeLessThan(-900);
+    expect(rowsOf(s)[4].dx).toBeLessThan(-900);
     if (!r.pairing?.ok) throw new Error('no pairing');
     const doc = JSON.parse(resultJson(base, s, r.pairing.value, meta));
     expect(doc.adjustment.snooping.filter((x: { removed: string | null }) => x.removed === '5')).toHaveLength(1);
@@ -420,9 +426,9 @@ describe('the new fields survive session files and share links', () => {
 });
 
 describe('result JSON version 2', () => {
-  it('with the adjustment primary: 7 parameters, covariance null, tests per point, verdict', () => {
+  it('with the adjustment primary: 7 parameters, covariance null, tests per point, verdict', async () => {
     const state = withUncertainty(example(), 0, { kind: 'isotropic', sigma: '20' });
-    const r = createEngine()(state);
+    const r = await createEngine()(state);
     const s = solvedOf(r);
     if (!r.pairing?.ok) throw new Error('no pairing');
     const doc = JSON.parse(resultJson(state, s, r.pairing.value, meta, r.verdict));
@@ -444,9 +450,9 @@ describe('result JSON version 2', () => {
     expect(doc.verdict.rules[0].point).toBe('8');
   });
 
-  it('with held parameters: held σ null, free false', () => {
+  it('with held parameters: held σ null, free false', async () => {
     const state = withLocks(example(), { ex: '0', ey: '0' });
-    const r = createEngine()(state);
+    const r = await createEngine()(state);
     if (!r.pairing?.ok) throw new Error('no pairing');
     const doc = JSON.parse(resultJson(state, solvedOf(r), r.pairing.value, meta));
     expect(doc.covariance).toBeNull();

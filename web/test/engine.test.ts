@@ -3,12 +3,12 @@
 import { describe, expect, it } from 'vitest';
 import paper from '../src/example/wang2014.json';
 import { exampleState } from '../src/app/example';
-import { createEngine, modelOf, type MovedPoints, type Result, type Solved } from '../src/engine/pipeline';
-import { IN_FIT, OVER_TOLERANCE, REJECTED } from '../src/engine/residuals';
-import { packedAt, unpack } from '../src/lib/packed';
+import { createEngine, modelOf, type Result, type Solved } from '../src/engine/pipeline';
+import { unpack } from '../src/lib/packed';
 import { translator } from '../src/i18n/i18n';
 import { applyTransform } from '../src/lib/solver';
 import { emptyState, type AppState, emptyUncertainty } from '../src/state/state';
+import { othersOf, rowsOf } from './columns';
 
 const um = 1000;
 const example = (): AppState => exampleState(translator('en'));
@@ -18,31 +18,6 @@ const round1 = (v: number) => Math.round(v * 10) / 10;
 function solvedOf(r: Result): Solved {
   if (!r.fit?.ok) throw new Error(`no fit: ${JSON.stringify(r.fit)}`);
   return r.fit.value;
-}
-
-/** The residual columns read row by row (pairing order), flags as booleans. */
-function rowsOf(s: Solved) {
-  const r = s.residuals;
-  for (const c of [r.dx, r.dy, r.dz, r.d, r.loo, r.w, r.test, r.mdb, r.flags]) expect(c).toHaveLength(r.count);
-  expect(r.ids.ends).toHaveLength(r.count);
-  return Array.from({ length: r.count }, (_, i) => ({
-    id: packedAt(r.ids, i),
-    inFit: (r.flags[i] & IN_FIT) !== 0,
-    overTolerance: (r.flags[i] & OVER_TOLERANCE) !== 0,
-    rejected: (r.flags[i] & REJECTED) !== 0,
-    dx: r.dx[i],
-    dy: r.dy[i],
-    dz: r.dz[i],
-    d: r.d[i],
-    loo: r.loo[i],
-  }));
-}
-
-/** Moved points read row by row. */
-function othersOf(m: MovedPoints) {
-  expect(m.xyz).toHaveLength(3 * m.count);
-  expect(m.lines).toHaveLength(m.count);
-  return Array.from({ length: m.count }, (_, i) => ({ id: packedAt(m.ids, i), line: m.lines[i], xyz: Array.from(m.xyz.subarray(3 * i, 3 * i + 3)) }));
 }
 
 const paperRun = await createEngine()(example());
