@@ -1,6 +1,10 @@
 //! wasm-bindgen adapter over [`procrustes`]: flat `Float64Array`s of x, y, z triples in, result
 //! objects with typed-array getters out. It converts types and errors and does nothing else.
 //!
+//! For large inputs, [`CommonPoints`] and [`fit_points`] keep the coordinates and the per-point
+//! results in wasm memory, read and written through views (see the `points` module for the
+//! views' lifetime rule), and compute the leave-one-out residuals by chunks.
+//!
 //! Errors are `JsError`s whose message is `code<TAB>details-json`, so that the TypeScript facade
 //! can rebuild a typed error and write its text in the user's language.
 
@@ -8,10 +12,12 @@ use wasm_bindgen::prelude::*;
 
 mod adjust;
 mod convert;
+mod points;
 mod results;
 mod testing;
 
 pub use adjust::{adjust, transform_points, AdjustResult, TransformedPoints};
+pub use points::{fit_points, CommonPoints, PointsFit};
 pub use results::{FitResult, ScaleBarResult, Score, Stats, Transform};
 pub use testing::{instrument_covariances, snoop, test_adjustment_js, SnoopResult, Tests};
 

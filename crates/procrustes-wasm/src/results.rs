@@ -13,7 +13,7 @@ fn flat(points: &[[f64; 3]]) -> Vec<f64> {
 /// A transform `a = S·R·b + T`.
 #[wasm_bindgen]
 #[derive(Clone)]
-pub struct Transform(Similarity);
+pub struct Transform(pub(crate) Similarity);
 
 impl Transform {
     pub(crate) fn inner(&self) -> &Similarity {
@@ -112,7 +112,7 @@ impl Transform {
 /// Residual statistics.
 #[wasm_bindgen]
 #[derive(Clone, Copy)]
-pub struct Stats(Statistics);
+pub struct Stats(pub(crate) Statistics);
 
 #[wasm_bindgen]
 impl Stats {
@@ -148,6 +148,98 @@ impl Stats {
     }
 }
 
+/// The getters of a fit's figures, shared by [`FitResult`] and
+/// [`crate::points::PointsFit`]: `$f` is the field holding a [`Fit`] or a
+/// [`procrustes::FitSummary`] (they have these fields in common).
+macro_rules! fit_figures {
+    ($t:ty, $f:tt) => {
+        #[wasm_bindgen]
+        impl $t {
+            /// The fitted transform.
+            #[wasm_bindgen(getter)]
+            pub fn transform(&self) -> Transform {
+                Transform(self.$f.transform)
+            }
+            /// Statistics over the points in the fit.
+            #[wasm_bindgen(getter)]
+            pub fn used(&self) -> Stats {
+                Stats(self.$f.used)
+            }
+            /// Statistics over all points.
+            #[wasm_bindgen(getter)]
+            pub fn all(&self) -> Stats {
+                Stats(self.$f.all)
+            }
+            /// Redundancy `3n − p`.
+            #[wasm_bindgen(getter)]
+            pub fn redundancy(&self) -> u32 {
+                self.$f.redundancy as u32
+            }
+            /// σ0.
+            #[wasm_bindgen(getter)]
+            pub fn sigma0(&self) -> f64 {
+                self.$f.sigma0
+            }
+            /// Number of parameters, 7 or 6.
+            #[wasm_bindgen(getter, js_name = parameterCount)]
+            pub fn parameter_count(&self) -> u32 {
+                self.$f.model.parameter_count() as u32
+            }
+            /// σ of Tx, Ty, Tz.
+            #[wasm_bindgen(getter, js_name = sigmaTranslation)]
+            pub fn sigma_translation(&self) -> Vec<f64> {
+                self.$f.uncertainty.translation.to_vec()
+            }
+            /// σ of the Cardan angles in arcseconds, NaN at gimbal lock.
+            #[wasm_bindgen(getter, js_name = sigmaCardanArcsec)]
+            pub fn sigma_cardan_arcsec(&self) -> Vec<f64> {
+                self.$f
+                    .uncertainty
+                    .cardan_arcsec
+                    .unwrap_or([f64::NAN; 3])
+                    .to_vec()
+            }
+            /// σ of small rotations about A's axes, arcseconds.
+            #[wasm_bindgen(getter, js_name = sigmaRotationArcsec)]
+            pub fn sigma_rotation_arcsec(&self) -> Vec<f64> {
+                self.$f.uncertainty.rotation_arcsec.to_vec()
+            }
+            /// σ of the scale in ppm, NaN when the scale is not fitted.
+            #[wasm_bindgen(getter, js_name = sigmaScalePpm)]
+            pub fn sigma_scale_ppm(&self) -> f64 {
+                self.$f.uncertainty.scale_ppm.unwrap_or(f64::NAN)
+            }
+            /// σ of R's elements, row by row.
+            #[wasm_bindgen(getter, js_name = sigmaRotationMatrix)]
+            pub fn sigma_rotation_matrix(&self) -> Vec<f64> {
+                self.$f.uncertainty.rotation_matrix.as_flattened().to_vec()
+            }
+            /// σ of the quaternion's w, x, y, z.
+            #[wasm_bindgen(getter, js_name = sigmaQuaternion)]
+            pub fn sigma_quaternion(&self) -> Vec<f64> {
+                self.$f.uncertainty.quaternion.to_vec()
+            }
+            /// The parameter covariance, row by row, in the order Tx, Ty, Tz, ωx, ωy, ωz[, S].
+            #[wasm_bindgen(getter)]
+            pub fn covariance(&self) -> Vec<f64> {
+                self.$f
+                    .uncertainty
+                    .covariance
+                    .transpose()
+                    .as_slice()
+                    .to_vec()
+            }
+            /// The warnings, as a JSON array of objects with `code` and their figures.
+            #[wasm_bindgen(getter, js_name = warningsJson)]
+            pub fn warnings_json(&self) -> String {
+                let items: Vec<String> = self.$f.warnings.iter().map(warning_json).collect();
+                format!("[{}]", items.join(","))
+            }
+        }
+    };
+}
+pub(crate) use fit_figures;
+
 /// The result of a fit, `B → A`.
 #[wasm_bindgen]
 pub struct FitResult(Fit);
@@ -160,11 +252,6 @@ impl From<Fit> for FitResult {
 
 #[wasm_bindgen]
 impl FitResult {
-    /// The fitted transform.
-    #[wasm_bindgen(getter)]
-    pub fn transform(&self) -> Transform {
-        Transform(self.0.transform)
-    }
     /// Every point of B carried into A.
     #[wasm_bindgen(getter)]
     pub fn transformed(&self) -> Vec<f64> {
@@ -193,82 +280,9 @@ impl FitResult {
             .as_ref()
             .map(|l| l.iter().map(|d| d.unwrap_or(f64::NAN)).collect())
     }
-    /// Statistics over the points in the fit.
-    #[wasm_bindgen(getter)]
-    pub fn used(&self) -> Stats {
-        Stats(self.0.used)
-    }
-    /// Statistics over all points.
-    #[wasm_bindgen(getter)]
-    pub fn all(&self) -> Stats {
-        Stats(self.0.all)
-    }
-    /// Redundancy `3n − p`.
-    #[wasm_bindgen(getter)]
-    pub fn redundancy(&self) -> u32 {
-        self.0.redundancy as u32
-    }
-    /// σ0.
-    #[wasm_bindgen(getter)]
-    pub fn sigma0(&self) -> f64 {
-        self.0.sigma0
-    }
-    /// Number of parameters, 7 or 6.
-    #[wasm_bindgen(getter, js_name = parameterCount)]
-    pub fn parameter_count(&self) -> u32 {
-        self.0.model.parameter_count() as u32
-    }
-    /// σ of Tx, Ty, Tz.
-    #[wasm_bindgen(getter, js_name = sigmaTranslation)]
-    pub fn sigma_translation(&self) -> Vec<f64> {
-        self.0.uncertainty.translation.to_vec()
-    }
-    /// σ of the Cardan angles in arcseconds, NaN at gimbal lock.
-    #[wasm_bindgen(getter, js_name = sigmaCardanArcsec)]
-    pub fn sigma_cardan_arcsec(&self) -> Vec<f64> {
-        self.0
-            .uncertainty
-            .cardan_arcsec
-            .unwrap_or([f64::NAN; 3])
-            .to_vec()
-    }
-    /// σ of small rotations about A's axes, arcseconds.
-    #[wasm_bindgen(getter, js_name = sigmaRotationArcsec)]
-    pub fn sigma_rotation_arcsec(&self) -> Vec<f64> {
-        self.0.uncertainty.rotation_arcsec.to_vec()
-    }
-    /// σ of the scale in ppm, NaN when the scale is not fitted.
-    #[wasm_bindgen(getter, js_name = sigmaScalePpm)]
-    pub fn sigma_scale_ppm(&self) -> f64 {
-        self.0.uncertainty.scale_ppm.unwrap_or(f64::NAN)
-    }
-    /// σ of R's elements, row by row.
-    #[wasm_bindgen(getter, js_name = sigmaRotationMatrix)]
-    pub fn sigma_rotation_matrix(&self) -> Vec<f64> {
-        self.0.uncertainty.rotation_matrix.as_flattened().to_vec()
-    }
-    /// σ of the quaternion's w, x, y, z.
-    #[wasm_bindgen(getter, js_name = sigmaQuaternion)]
-    pub fn sigma_quaternion(&self) -> Vec<f64> {
-        self.0.uncertainty.quaternion.to_vec()
-    }
-    /// The parameter covariance, row by row, in the order Tx, Ty, Tz, ωx, ωy, ωz[, S].
-    #[wasm_bindgen(getter)]
-    pub fn covariance(&self) -> Vec<f64> {
-        self.0
-            .uncertainty
-            .covariance
-            .transpose()
-            .as_slice()
-            .to_vec()
-    }
-    /// The warnings, as a JSON array of objects with `code` and their figures.
-    #[wasm_bindgen(getter, js_name = warningsJson)]
-    pub fn warnings_json(&self) -> String {
-        let items: Vec<String> = self.0.warnings.iter().map(warning_json).collect();
-        format!("[{}]", items.join(","))
-    }
 }
+
+fit_figures!(FitResult, 0);
 
 /// Residuals and statistics of an external result.
 #[wasm_bindgen]

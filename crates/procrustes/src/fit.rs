@@ -13,7 +13,7 @@ use nalgebra::Vector3;
 use crate::diagnostics::{duplicates, leave_one_out};
 use crate::error::check_finite;
 use crate::moments::{accumulate, Moments};
-use crate::solve::{solve, Solution};
+use crate::solve::solve;
 use crate::statistics::{distance, Accumulator};
 use crate::uncertainty::uncertainty;
 use crate::warning::LARGE_SCALE_PPM;
@@ -129,13 +129,11 @@ pub struct FitSummary {
     pub state: FitState,
 }
 
-/// What a fit keeps for per-point work after it: the centred moments of the points in the fit
-/// and the solved transform. Leave-one-out residuals are rank-one downdates of these moments, so
+/// What a fit keeps for per-point work after it: the centred moments of the points in the fit. Leave-one-out residuals are rank-one downdates of these moments, so
 /// they can be computed for any range of points, in chunks, long after the fit.
 #[derive(Clone, Debug)]
 pub struct FitState {
     moments: Moments,
-    solution: Solution,
     model: Model,
     points: usize,
 }
@@ -214,7 +212,9 @@ impl FitState {
         if a.len() != n || b.len() != n || weights.is_some_and(|w| w.len() != n) {
             return None;
         }
-        let in_fit: Vec<bool> = (0..n).map(|i| weights.map_or(1.0, |w| w[i]) > 0.0).collect();
+        let in_fit: Vec<bool> = (0..n)
+            .map(|i| weights.map_or(1.0, |w| w[i]) > 0.0)
+            .collect();
         let mut warnings = duplicates(b, Frame::B, &in_fit);
         warnings.extend(duplicates(a, Frame::A, &in_fit));
         Some(warnings)
@@ -390,7 +390,6 @@ fn fit_core(
         warnings,
         state: FitState {
             moments: m,
-            solution,
             model,
             points: n,
         },

@@ -83,7 +83,9 @@ pub use adjust::{
     PARAMETER_COUNT,
 };
 pub use error::{Axis, Error, Frame};
-pub use fit::{fit, fit_into, Fit, FitOptions, FitOutputs, FitState, FitSummary, DIAGNOSTICS_LIMIT};
+pub use fit::{
+    fit, fit_into, Fit, FitOptions, FitOutputs, FitState, FitSummary, DIAGNOSTICS_LIMIT,
+};
 pub use instrument::{point_covariance, point_covariances, Instrument};
 pub use message::{Details, Value};
 pub use model::Model;

@@ -19,6 +19,24 @@ export interface FitOptions {
   diagnosticsLimit?: number;
 }
 
+/** Options of `fitBuffers`: the weights live in the `PointBuffer`. */
+export interface BufferFitOptions {
+  /** 7-parameter similarity by default. */
+  model?: Model;
+  /**
+   * Most points for which the fit itself computes leave-one-out residuals and the duplicate
+   * check (10 000 by default, as `fit`). 0 defers them: the report then carries the
+   * `diagnostics_skipped` warning, as `fit`'s does, and `leaveOneOut(handle, start, end)` and
+   * `duplicateWarnings(handle)` compute them afterwards at any size.
+   */
+  diagnosticsLimit?: number;
+  /**
+   * Copy the per-point arrays out of wasm memory (false by default: they are views, valid until
+   * the handle is freed or the wasm memory grows; see `fitBuffers`).
+   */
+  copy?: boolean;
+}
+
 /** Residual statistics, in the input's length unit. */
 export interface Statistics {
   count: number;
@@ -80,6 +98,9 @@ export interface FitReport {
   residuals: Float64Array;
   distances: Float64Array;
   inFit: boolean[];
+  /** The same flags as bytes, 1 in the fit and 0 not (set by `fitBuffers`, which builds `inFit`
+   * only when it is first read). */
+  inFitFlags?: Uint8Array;
   /** NaN where the other points cannot be fitted; null when skipped. */
   leaveOneOut: Float64Array | null;
   used: Statistics;

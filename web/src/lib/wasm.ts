@@ -6,7 +6,7 @@ import { inflateSync } from 'fflate';
 import { initSync } from '../../pkg/procrustes_wasm.js';
 import wasmDataUrl from '../../pkg/procrustes_wasm_bg.wasm.deflate?inline';
 
-let ready = false;
+let memory: WebAssembly.Memory | null = null;
 
 function decodeBase64(b64: string): Uint8Array {
   if (typeof atob === 'function') {
@@ -20,8 +20,17 @@ function decodeBase64(b64: string): Uint8Array {
 
 /** Instantiates the wasm once; later calls are free. */
 export function ensureWasm(): void {
-  if (ready) return;
+  if (memory) return;
   const b64 = wasmDataUrl.slice(wasmDataUrl.indexOf(',') + 1);
-  initSync({ module: inflateSync(decodeBase64(b64)) });
-  ready = true;
+  memory = initSync({ module: inflateSync(decodeBase64(b64)) }).memory;
+}
+
+/**
+ * The wasm module's memory, for views on data that lives in it (`PointBuffer`, `fitBuffers`).
+ * Read `.buffer` afresh for every view: it is replaced (and the old one detached) whenever the
+ * memory grows.
+ */
+export function wasmMemory(): WebAssembly.Memory {
+  ensureWasm();
+  return memory!;
 }
