@@ -5,6 +5,7 @@ import { unneutralise } from './csv';
 import { checkText } from './decode';
 import { ProcrustesError, type ErrorDetails } from './errors';
 import { describeChar, fieldError, INVISIBLE, scan, trimSpace } from './number';
+import { FastPass, firstDataLines, ID, lineBreak, lineFields, SIGMA, SKIP, type Columns, type Plan } from './parse-fast';
 
 export { parseNumber } from './number';
 
@@ -253,8 +254,175 @@ export function readIds(rows: Row[], index: number): string[] | null {
   return ids;
 }
 
-/** Parses a pasted or loaded point list. */
-export function parsePoints(text: string): ParsedList {
+/** Progress of a parse, in characters of the text. */
+export interface ParseProgress {
+  done: number;
+  total: number;
+}
+
+export interface ParseOptions {
+  /** Called every `chunk` lines (50 000 by default) with the characters read so far. */
+  onProgress?: (done: number, total: number) => void;
+  /** Asked after each progress call; true stops the parse with a ParseCancelled error. */
+  shouldStop?: () => boolean;
+  chunk?: number;
+}
+
+/** Thrown by parsePoints when its `shouldStop` said so. */
+export class ParseCancelled extends Error {
+  constructor() {
+    super('parse cancelled');
+    this.name = 'ParseCancelled';
+  }
+}
+
+/**
+ * Parses a pasted or loaded point list.
+ * @throws ProcrustesError naming the line (and field) of the first problem; ParseCancelled.
+ */
+export function parsePoints(text: string, options: ParseOptions = {}): ParsedList {
+  const steps = parseSteps(text, options.chunk);
+  for (;;) {
+    const r = steps.next();
+    if (r.done) return r.value;
+    options.onProgress?.(r.value.done, r.value.total);
+    if (options.shouldStop?.()) throw new ParseCancelled();
+  }
+}
+
+/**
+ * parsePoints in steps of `chunk` lines, for a worker that reports progress and may stop between
+ * them: each `next()` reads the next chunk and yields how far it is; the return value is the list.
+ * A list the fast path does not read is read by the general path in one last step.
+ */
+export function* parseSteps(text: string, chunk = 50_000): Generator<ParseProgress, ParsedList, void> {
+  checkText(text);
+  return (yield* fastSteps(text, chunk)) ?? parseGeneral(text);
+}
+
+/** The fast path alone: the list, or null where the general path must read the text. For tests. */
+export function parseFast(text: string): ParsedList | null {
+  checkText(text);
+  const steps = fastSteps(text, Infinity);
+  for (;;) {
+    const r = steps.next();
+    if (r.done) return r.value;
+  }
+}
+
+function* fastSteps(text: string, chunk: number): Generator<ParseProgress, ParsedList | null, void> {
+  let fast = fastStart(text);
+  while (fast !== null) {
+    const { pass } = fast;
+    while (!pass.step(chunk)) yield { done: pass.done, total: text.length };
+    if (pass.failed || pass.duplicateIds()) return null;
+    const columns = pass.result();
+    if (fast.guessed === 3 && 2 * columns.idWords <= columns.count) {
+      // `1,2,3,4` rows, the fourth field mostly numbers after all: the ID is the first field.
+      fast = fastStart(text, 0);
+      continue;
+    }
+    return fastList(fast.setup, columns);
+  }
+  return null;
+}
+
+interface FastSetup {
+  header: Row | null;
+  first: Row;
+  separator: Separator;
+  layout: Layout;
+}
+
+interface FastStart {
+  pass: FastPass;
+  setup: FastSetup;
+  /** The ID column the four-column guess gave from the first row, or null without a guess. */
+  guessed: number | null;
+}
+
+/**
+ * The fast pass for a text without quotes whose first lines it reads: the header and columns
+ * chosen as the general path chooses them from the same rows. Null if the text needs the general path.
+ */
+function fastStart(text: string, guess?: number): FastStart | null {
+  const breaks = lineBreak(text);
+  const found = firstDataLines(text, 2, breaks);
+  if (found === null || found.length === 0) return null;
+  // The separator tokenise finds when every data row has its fields like the first (checked by
+  // the pass, which also refuses any separator tokenise would prefer).
+  const [, start, end] = found[0];
+  const head = text.slice(start, end);
+  const separator: Separator = head.includes('\t') ? 'tab' : head.includes(';') ? 'semicolon' : head.includes(',') ? 'comma' : 'space';
+  const sep = separator === 'space' ? 32 : DELIMITER[separator].charCodeAt(0);
+  const rows: Row[] = [];
+  for (const [line, start, end] of found) {
+    const fields = lineFields(text, start, end, sep);
+    if (fields === null) return null;
+    rows.push({ line, fields });
+  }
+  if (rows.length === 0) return null;
+  const numbers = new NumberReader(separator);
+  const { header } = splitHeader(rows.slice(0, 1), separator, numbers);
+  const first = header ? rows[1] : rows[0];
+  if (first === undefined) return null;
+  const count = (header ?? first).fields.length;
+  if (first.fields.length !== count) return null;
+  let guessed: number | null = null;
+  let layout: Layout;
+  try {
+    layout = chooseLayout(header, first, separator, () => (guessed = guess ?? guessIdColumn([first], numbers)));
+  } catch (e) {
+    if (e instanceof ProcrustesError) return null;
+    throw e;
+  }
+  const roles = new Int8Array(count).fill(SKIP);
+  layout.xyz.forEach((c, k) => (roles[c] = 1 + k));
+  layout.sigma?.forEach((c, k) => (roles[c] = SIGMA + k));
+  if (layout.id !== null) roles[layout.id] = ID;
+  const plan: Plan = {
+    sep,
+    breaks,
+    roles,
+    commaAllowed: separator === 'semicolon' || separator === 'tab',
+    headerLine: header?.line ?? 0,
+    isNumber: guessed === 3 ? (t) => numbers.isNumber(t) : null,
+    grouped: header === null && separator === 'comma' && layout.id === 0 && layout.xyz[0] === 1,
+  };
+  return { pass: new FastPass(text, plan), setup: { header, first, separator, layout }, guessed };
+}
+
+/** The list from the fast pass's columns, or null where the general path must say what is wrong. */
+function fastList({ header, first, separator, layout }: FastSetup, c: Columns): ParsedList | null {
+  const n = c.count;
+  if (n === 0) return null;
+  const notes: ParseNote[] = [];
+  const text = c.grouped ? groupedNumber(first.fields) : null;
+  if (text !== null) notes.push({ code: 'thousands_separator', details: { line: first.line, text } });
+  if (c.ids !== null && c.invisible >= 0) {
+    const id = c.ids[c.invisible];
+    const char = describeChar((INVISIBLE.exec(id) as RegExpExecArray)[0]);
+    notes.push({ code: 'id_invisible', details: { line: c.lines[c.invisible], id, char } });
+  }
+  const hasSigma = layout.sigma !== null;
+  return {
+    count: n,
+    ids: c.ids,
+    xyz: c.xyz,
+    lines: c.lines,
+    sigma: hasSigma ? c.sigma : null,
+    hasIds: c.ids !== null,
+    hasSigma,
+    header: header?.fields ?? null,
+    headerLine: header?.line ?? null,
+    separator,
+    decimalComma: c.mark === 44,
+    notes,
+  };
+}
+
+/** The general path: any list, every error. The fast path gives the same result where it applies. */
+export function parseGeneral(text: string): ParsedList {
   const { rows, separator } = tokenise(text);
   if (rows.length === 0) throw noData();
   const numbers = new NumberReader(separator);
@@ -354,7 +522,12 @@ interface Layout {
 
 /** Which fields hold x, y, z, the ID and the σ (0-based). */
 function layout(header: Row | null, data: Row[], numbers: NumberReader, separator: Separator): Layout {
-  const { line, fields } = header ?? data[0];
+  return chooseLayout(header, data[0], separator, () => guessIdColumn(data, numbers));
+}
+
+/** The layout from the header or the first data row; `guess` is asked for the ID column of four unnamed ones. */
+function chooseLayout(header: Row | null, first: Row, separator: Separator, guess: () => number): Layout {
+  const { line, fields } = header ?? first;
   const count = fields.length;
   if (count < 3) {
     throw new ProcrustesError('too_few_columns', { line, found: count });
@@ -374,7 +547,7 @@ function layout(header: Row | null, data: Row[], numbers: NumberReader, separato
     throw new ProcrustesError('too_many_columns', { line, found: count });
   }
   const byName = names.findIndex((n) => ID_NAME.test(n));
-  const id = byName >= 0 ? byName : guessIdColumn(data, numbers);
+  const id = byName >= 0 ? byName : guess();
   return { xyz: [0, 1, 2, 3].filter((c) => c !== id), id, sigma: null };
 }
 
