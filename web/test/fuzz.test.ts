@@ -8,6 +8,7 @@ import { pointsCsv } from '../src/lib/csv';
 import { decodeFile } from '../src/lib/decode';
 import { ProcrustesError } from '../src/lib/errors';
 import { hasKey, warningMessage } from '../src/lib/messages';
+import { packedAt, packedCount } from '../src/lib/packed';
 import { pairPoints } from '../src/lib/pairing';
 import { parseNumber, parsePoints, type ParsedList } from '../src/lib/parse';
 
@@ -75,7 +76,8 @@ describe('fuzzing the readers', { timeout: 30_000 }, () => {
         const list = attempt(() => parsePoints(text));
         if (list === null) return;
         checkNotes(list);
-        for (const p of list.points) expect(p.xyz.every(Number.isFinite)).toBe(true);
+        expect(list.xyz).toHaveLength(3 * list.count);
+        expect(list.xyz.every(Number.isFinite)).toBe(true);
       }),
       settings,
     );
@@ -151,16 +153,17 @@ describe('fuzzing the readers', { timeout: 30_000 }, () => {
         const pairing = attempt(() => pairPoints(a, b));
         if (pairing === null) return;
         expect(pairing.byId).toBe(a.hasIds && b.hasIds);
-        for (const p of pairing.pairs) {
+        for (let k = 0; k < pairing.count; k++) {
+          const pid = packedAt(pairing.ids, k);
           if (pairing.byId) {
-            expect(a.points[p.a].id).toBe(p.id);
-            expect(b.points[p.b].id).toBe(p.id);
+            expect(a.ids?.[pairing.a[k]]).toBe(pid);
+            expect(b.ids?.[pairing.b[k]]).toBe(pid);
           } else {
-            expect([p.a, p.b]).toEqual([Number(p.id) - 1, Number(p.id) - 1]);
+            expect([pairing.a[k], pairing.b[k]]).toEqual([Number(pid) - 1, Number(pid) - 1]);
           }
         }
-        expect(pairing.pairs.length + pairing.onlyA.length).toBe(a.points.length);
-        expect(pairing.pairs.length + pairing.onlyB.length).toBe(b.points.length);
+        expect(pairing.count + packedCount(pairing.onlyA)).toBe(a.count);
+        expect(pairing.count + packedCount(pairing.onlyB.ids)).toBe(b.count);
       }),
       settings,
     );
@@ -171,10 +174,10 @@ describe('fuzzing the readers', { timeout: 30_000 }, () => {
       fc.property(writtenList, fc.boolean(), (text, crlf) => {
         const first = attempt(() => parsePoints(crlf ? text.replace(/\n/g, '\r\n') : text));
         if (first === null || !first.hasIds) return;
-        const written = first.points.map((p) => ({ id: p.id as string, xyz: p.xyz }));
+        const written = (first.ids as string[]).map((id, i) => ({ id, xyz: [...first.xyz.subarray(3 * i, 3 * i + 3)] as [number, number, number] }));
         const again = parsePoints(pointsCsv(written));
-        expect(again.points.map((p) => p.id)).toEqual(written.map((p) => p.id));
-        again.points.forEach((p, i) => p.xyz.forEach((v, k) => expect(Object.is(v, written[i].xyz[k])).toBe(true)));
+        expect(again.ids).toEqual(written.map((p) => p.id));
+        again.xyz.forEach((v, j) => expect(Object.is(v, written[Math.floor(j / 3)].xyz[j % 3])).toBe(true));
       }),
       settings,
     );

@@ -1,8 +1,20 @@
 // Point-list parsing, on the paper's tables (Wang et al. 2014) in the formats users paste.
 import { describe, expect, it } from 'vitest';
 import paper from '../src/example/wang2014.json';
-import { parsePoints } from '../src/lib/parse';
+import { parsePoints as parseColumns, type ParsedList } from '../src/lib/parse';
 import { failure } from './helpers';
+
+/** The list's points one by one, as these tests read them: a view of the columns. */
+function withPoints(l: ParsedList) {
+  const points = Array.from({ length: l.count }, (_, i) => ({
+    id: l.ids?.[i] ?? null,
+    xyz: [...l.xyz.subarray(3 * i, 3 * i + 3)],
+    line: l.lines[i],
+    sigma: l.sigma ? [...l.sigma.subarray(3 * i, 3 * i + 3)] : null,
+  }));
+  return { ...l, points };
+}
+const parsePoints = (text: string) => withPoints(parseColumns(text));
 
 const fails = (text: string) => failure(() => parsePoints(text));
 const first = (text: string) => parsePoints(text).points[0].xyz;
@@ -441,5 +453,18 @@ describe('messages that say enough and not too much', () => {
 
   it('refuses a PNG read as text', () => {
     expect(fails('\uFFFDPNG\r\n\u001a\n\0\0\0\rIHDR')).toMatchObject({ code: 'binary_file', details: { format: 'PNG' } });
+  });
+});
+
+describe('the columns', () => {
+  it('are typed arrays, three coordinates (and σ) a point', () => {
+    const list = parseColumns('id,x,y,z,sx,sy,sz\nP1,1,2,3,0.1,0.2,0.3\n# gap\nP2,4,5,-0,0.1,0.1,0.1');
+    expect(list.count).toBe(2);
+    expect(list.ids).toEqual(['P1', 'P2']);
+    expect(list.xyz).toEqual(new Float64Array([1, 2, 3, 4, 5, -0]));
+    expect(Object.is(list.xyz[5], -0)).toBe(true);
+    expect(list.lines).toEqual(new Uint32Array([2, 4]));
+    expect(list.sigma).toEqual(new Float64Array([0.1, 0.2, 0.3, 0.1, 0.1, 0.1]));
+    expect(parseColumns('1,2,3')).toMatchObject({ count: 1, ids: null, sigma: null, hasIds: false });
   });
 });
