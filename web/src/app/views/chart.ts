@@ -25,8 +25,9 @@ export interface ChartData {
   flags: Uint8Array;
 }
 
-/** Above this many points the chart is drawn decimated. */
-export const DECIMATE_ABOVE = 2000;
+/** Above this many points the chart is drawn decimated: a bar is then under 1.5 px wide anyway,
+ * and the per-point drawing costs about 65 ms per 1000 points and chart in Chromium. */
+export const DECIMATE_ABOVE = 500;
 /** Points in the fit with the largest |d| drawn one by one in the decimated chart. */
 const WORST = 10;
 /** At most this many flagged points (out of the fit, over the tolerance, rejected) drawn one by
@@ -265,9 +266,11 @@ function drawDecimated(t: T, data: ChartData, o: ChartOptions, readout: HTMLElem
 function describe(t: T, data: ChartData, o: ChartOptions): string {
   const worst = (arr: Float64Array) => {
     let k = -1;
-    arr.forEach((v, i) => {
-      if (Number.isFinite(v) && (k < 0 || Math.abs(v) > Math.abs(arr[k]))) k = i;
-    });
+    let m = -1;
+    for (let i = 0; i < arr.length; i++) {
+      const v = Math.abs(arr[i]);
+      if (v > m && v !== Infinity) [k, m] = [i, v];
+    }
     return k < 0 ? '—' : `${fixed(arr[k], o.decimals)} ${o.unit} (${packedAt(data.ids, k)})`;
   };
   return t('chart.summary', { count: data.dx.length, x: worst(data.dx), y: worst(data.dy), z: worst(data.dz) });

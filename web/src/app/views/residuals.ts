@@ -26,7 +26,7 @@ const COLUMNS = SORT_COLUMNS.map((column) => ({ column, key: `residuals.${column
  * and the table measures the first row once mounted in case the page's fonts differ. */
 export const ROW_HEIGHT = 28;
 /** Rows drawn beyond each edge of the view. */
-const OVERSCAN = 8;
+const OVERSCAN = 5;
 /** The scroll box's height before it is measured (its max-height in styles.css, 30rem at 16 px). */
 const VIEW_HEIGHT = 480;
 /** Up to this many rows the table is drawn whole, without the virtualizer. */

@@ -13,10 +13,13 @@ import type { Ctx, Section } from '../view';
 import { drawnPoints, worstK } from './decimate';
 
 /** Up to this many points every arrow is drawn. */
-export const ALL_ARROWS = 2000;
+export const ALL_ARROWS = 600;
+/** Up to this many points each arrow is an element of its own (a line with a marker); above,
+ * the arrows of a kind are one path, so that a redraw costs a handful of nodes. */
+const SEPARATE_ARROWS = 200;
 /** Arrows drawn above ALL_ARROWS: the WORST_ARROWS largest |d| in the fit, up to OUT_ARROWS out
  * of the fit, and the sample of the rest. */
-const ARROW_BUDGET = 1500;
+const ARROW_BUDGET = 600;
 const WORST_ARROWS = 50;
 const OUT_ARROWS = 50;
 
@@ -59,22 +62,52 @@ const at = (d: VectorData, i: number, k: number) => d.transformed[3 * i + k] - d
 /** The exaggeration that makes the largest residual about a fifth of the points' extent. */
 export function exaggeration(d: VectorData): number {
   const n = count(d);
+  const { transformed: b, residuals: e } = d;
   let extent = 0;
   let largest = 0;
   for (let k = 0; k < 3; k++) {
     let lo = Infinity;
     let hi = -Infinity;
-    for (let i = 0; i < n; i++) {
-      const v = at(d, i, k);
+    for (let i = k; i < 3 * n; i += 3) {
+      const v = b[i] - e[i];
       if (v < lo) lo = v;
       if (v > hi) hi = v;
     }
     extent = Math.max(extent, hi - lo);
   }
   for (let i = 0; i < n; i++) {
-    if (used(d, i)) largest = Math.max(largest, Math.hypot(d.residuals[3 * i], d.residuals[3 * i + 1], d.residuals[3 * i + 2]));
+    if (!(d.flags[i] & IN_FIT)) continue;
+    const [x, y, z] = [e[3 * i], e[3 * i + 1], e[3 * i + 2]];
+    const len = Math.sqrt(x * x + y * y + z * z);
+    if (len > largest) largest = len;
   }
   return largest > 0 && extent > 0 ? niceStep((0.2 * extent) / largest) : 1;
+}
+
+/** Per axis the lowest and highest of the points in A and of the arrow tips of the points in
+ * the fit (exaggerated by k): what a panel must hold. [lo x, hi x, lo y, hi y, lo z, hi z]. */
+function bounds(d: VectorData, k: number): Float64Array {
+  const n = count(d);
+  const { transformed: b, residuals: e, flags } = d;
+  const out = new Float64Array([Infinity, -Infinity, Infinity, -Infinity, Infinity, -Infinity]);
+  for (let a = 0; a < 3; a++) {
+    let lo = Infinity;
+    let hi = -Infinity;
+    for (let i = 0; i < n; i++) {
+      const j = 3 * i + a;
+      const v = b[j] - e[j];
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+      if (flags[i] & IN_FIT) {
+        const tip = v + k * e[j];
+        if (tip < lo) lo = tip;
+        if (tip > hi) hi = tip;
+      }
+    }
+    out[2 * a] = lo;
+    out[2 * a + 1] = hi;
+  }
+  return out;
 }
 
 /** The points whose arrows are drawn, ascending: all of them up to ALL_ARROWS, else the worst,
@@ -84,9 +117,11 @@ export function arrowsDrawn(d: VectorData): Uint32Array {
   if (n <= ALL_ARROWS) return Uint32Array.from({ length: n }, (_, i) => i);
   const len = new Float64Array(n);
   const out = new Uint8Array(n);
+  const e = d.residuals;
   for (let i = 0; i < n; i++) {
-    len[i] = Math.hypot(d.residuals[3 * i], d.residuals[3 * i + 1], d.residuals[3 * i + 2]);
-    out[i] = used(d, i) ? 0 : 1;
+    const [x, y, z] = [e[3 * i], e[3 * i + 1], e[3 * i + 2]];
+    len[i] = Math.sqrt(x * x + y * y + z * z);
+    out[i] = d.flags[i] & IN_FIT ? 0 : 1;
   }
   const always = [...worstK(len, WORST_ARROWS, d.flags, IN_FIT), ...worstK(len, OUT_ARROWS, out, 1)];
   if (d.worst >= 0) always.push(d.worst);
@@ -103,22 +138,14 @@ function head(px: number, py: number, qx: number, qy: number): string {
   return `M${r(qx - s * ux + 0.5 * s * uy)} ${r(qy - s * uy - 0.5 * s * ux)}L${r(qx)} ${r(qy)}L${r(qx - s * ux - 0.5 * s * uy)} ${r(qy - s * uy + 0.5 * s * ux)}`;
 }
 
-function panel(d: VectorData, axes: [number, number], title: string, k: number, label: (i: number) => boolean, drawn: Uint32Array, note: string | null): SVGElement {
+function panel(d: VectorData, axes: [number, number], title: string, k: number, label: (i: number) => boolean, drawn: Uint32Array, note: string | null, box: Float64Array): SVGElement {
   // Marker ids unique in the document, which may hold several calculators and both panels.
   const ids = { fit: nextId('arrow'), worst: nextId('arrow'), out: nextId('arrow') };
   const [u, v] = axes;
   const n = count(d);
   // The panel holds every point and the arrow tips of the points in the fit; tips of points out
   // of the fit do not size it (their arrows may be long); they are clipped.
-  let [x0, x1, y0, y1] = [Infinity, -Infinity, Infinity, -Infinity];
-  for (let i = 0; i < n; i++) {
-    const [x, y] = [at(d, i, u), at(d, i, v)];
-    const [tx, ty] = used(d, i) ? [x + k * d.residuals[3 * i + u], y + k * d.residuals[3 * i + v]] : [x, y];
-    x0 = Math.min(x0, x, tx);
-    x1 = Math.max(x1, x, tx);
-    y0 = Math.min(y0, y, ty);
-    y1 = Math.max(y1, y, ty);
-  }
+  const [x0, x1, y0, y1] = [box[2 * u], box[2 * u + 1], box[2 * v], box[2 * v + 1]];
   const scale = Math.min((W - 2 * PAD) / (x1 - x0 || 1), (H - 2 * PAD) / (y1 - y0 || 1));
   const cx = (x0 + x1) / 2;
   const cy = (y0 + y1) / 2;
@@ -136,7 +163,7 @@ function panel(d: VectorData, axes: [number, number], title: string, k: number, 
     const [x, y] = [at(d, i, u), at(d, i, v)];
     return [X(x), Y(y), X(x + k * d.residuals[3 * i + u]), Y(y + k * d.residuals[3 * i + v])];
   };
-  if (n <= ALL_ARROWS) {
+  if (n <= SEPARATE_ARROWS) {
     // A few points: one line and one dot each, as always.
     for (const i of drawn) {
       const [px, py, qx, qy] = ends(i);
@@ -195,6 +222,7 @@ function render(c: Ctx): HTMLElement {
   const n = count(data);
   if (n === 0) return section;
   const k = exaggeration(data);
+  const box = bounds(data, k);
   const drawn = arrowsDrawn(data);
   const sampled = drawn.length < n;
   const note = sampled ? t('vectors.drawn', { shown: drawn.length, count: n }) : null;
@@ -203,8 +231,8 @@ function render(c: Ctx): HTMLElement {
   append(section, [
     h('p', { class: 'hint' }, t('vectors.caption', { factor: String(k) })),
     h('div', { class: 'vector-panels' },
-      panel(data, [0, 1], t('vectors.plan'), k, label, drawn, note) as unknown as HTMLElement,
-      panel(data, [0, 2], t('vectors.elevation'), k, label, drawn, note) as unknown as HTMLElement,
+      panel(data, [0, 1], t('vectors.plan'), k, label, drawn, note, box) as unknown as HTMLElement,
+      panel(data, [0, 2], t('vectors.elevation'), k, label, drawn, note, box) as unknown as HTMLElement,
     ),
     sampled ? h('p', { class: 'hint', attrs: { 'data-testid': 'vectors-sampled' } }, t('vectors.sampled', { shown: drawn.length, count: n, worst: WORST_ARROWS, flagged: OUT_ARROWS })) : null,
     h('p', { class: 'hint' }, t('vectors.key')),
