@@ -77,7 +77,9 @@ export function exaggeration(d: VectorData): number {
   }
   for (let i = 0; i < n; i++) {
     if (!(d.flags[i] & IN_FIT)) continue;
-    const [x, y, z] = [e[3 * i], e[3 * i + 1], e[3 * i + 2]];
+    const x = e[3 * i];
+    const y = e[3 * i + 1];
+    const z = e[3 * i + 2];
     const len = Math.sqrt(x * x + y * y + z * z);
     if (len > largest) largest = len;
   }
@@ -119,7 +121,9 @@ export function arrowsDrawn(d: VectorData): Uint32Array {
   const out = new Uint8Array(n);
   const e = d.residuals;
   for (let i = 0; i < n; i++) {
-    const [x, y, z] = [e[3 * i], e[3 * i + 1], e[3 * i + 2]];
+    const x = e[3 * i];
+    const y = e[3 * i + 1];
+    const z = e[3 * i + 2];
     len[i] = Math.sqrt(x * x + y * y + z * z);
     out[i] = d.flags[i] & IN_FIT ? 0 : 1;
   }
