@@ -32,6 +32,8 @@ export default defineConfig(({ mode }) => {
       outDir: single ? 'dist/single' : 'dist/app',
       emptyOutDir: true,
       target: 'es2022',
+      // The polyfill touches `document` first thing, and the same script runs as the worker.
+      modulePreload: { polyfill: false },
       // The wasm is imported ?inline anyway; this keeps other small assets inline too.
       assetsInlineLimit: single ? 100_000_000 : 4096,
     },

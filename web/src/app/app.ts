@@ -301,9 +301,10 @@ export class App {
       if (result === null || run !== this.computing) return;
       this.result = result;
     } catch (e) {
-      // A bug in the engine: said in the results, the inputs stay as they are.
+      // A bug in the engine: said where the result would be, beside the lists as last read.
       if (run !== this.computing) return;
-      this.result = { ...noResult(), fit: { ok: false, error: { code: 'internal', details: { message: String((e as Error).message ?? e) } } } };
+      console.error('procrustes: the engine failed', e);
+      this.result = { ...this.result, fit: { ok: false, error: { code: 'internal', details: { message: String((e as Error).message ?? e) } } }, order: null, comparison: null, bars: null, others: null, verdict: null };
     } finally {
       clearTimeout(show);
     }

@@ -1,5 +1,5 @@
-// The page's side of the engine: a module worker made from the calculator's own script (so it
-// works from file://, in the widget and in the element, with no second file), or the pipeline on
+// The page's side of the engine: a worker made from the calculator's own script (so it works
+// from file://, in the widget and in the element, with no second file), or the pipeline on
 // the page thread where the host forbids workers. The latest request wins: an older run still
 // going when a newer one is sent gives way at its next pause; Cancel ends the worker outright.
 import type { AppState } from '../state/state';
@@ -85,6 +85,7 @@ function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineC
     // request to the page thread.
     worker.addEventListener('error', (e) => {
       e.preventDefault();
+      console.warn('procrustes: the engine worker failed; computing on the page thread.', e.message);
       const page = (broken ??= fallback());
       for (const [, p] of runs) page.run(p.state, p.onProgress).then(p.resolve, p.reject);
       runs.clear();
@@ -168,7 +169,9 @@ export function connectEngine(options: { worker?: boolean } = {}): EngineClient 
   let url: string;
   try {
     url = URL.createObjectURL(new Blob([source], { type: 'text/javascript' }));
-    const make = () => new Worker(url, { type: 'module', name: 'procrustes-engine' });
+    // A classic worker: Chromium refuses module workers from blob: URLs of a file:// page, and
+    // the bundle is self-contained (no import, no import.meta), so it runs as either.
+    const make = () => new Worker(url, { name: 'procrustes-engine' });
     // A policy without blob: in worker-src refuses the worker at once (SecurityError).
     return workerEngine(make, make(), () => pageEngine('failed'));
   } catch {

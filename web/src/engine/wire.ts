@@ -5,6 +5,7 @@ import type { ExportKind } from './exports';
 import type { Stage } from './control';
 import type { Result } from './pipeline';
 import type { AppState } from '../state/state';
+import { ProcrustesError, type ErrorDetails } from '../lib/errors';
 
 /** The texts of a state that may be long, by slot: sent only when they changed. */
 export type TextSlot = `frame${number}` | 'others' | `external${number}`;
@@ -59,6 +60,11 @@ export function restoreTexts(state: AppState, kept: TextSlot[], texts: Map<TextS
 
 const sameAt = <T>(p: readonly T[] | undefined, q: readonly T[]) => q.flatMap((x, i) => (p && i < p.length && Object.is(p[i], x) ? [i] : []));
 
+const ERROR_HOLDERS = ['comparison', 'bars'] as const;
+
+/** Arrays of numbers, strings or booleans: nothing in them to encode. */
+const flat = (v: object) => Array.isArray(v) && (v.length === 0 || typeof v[0] !== 'object');
+
 /** What changed since `last` (null: everything), as a reply. */
 export function diff(id: number, result: Result, last: Result | null): Extract<Reply, { type: 'result' }> {
   const changed: Partial<Result> = {};
@@ -71,12 +77,16 @@ export function diff(id: number, result: Result, last: Result | null): Extract<R
   const sameExternals = sameAt(last?.externals, result.externals);
   if (changed.frames) changed.frames = result.frames.map((f, i) => (sameFrames.includes(i) ? null : f));
   if (changed.externals) changed.externals = result.externals.map((f, i) => (sameExternals.includes(i) ? null : f));
+  // Only the comparison and the scale-bar check hold errors as objects: the walk stays off the
+  // per-point columns.
+  for (const key of ERROR_HOLDERS) if (changed[key]) (changed as Record<string, unknown>)[key] = encodeErrors(changed[key]);
   return { type: 'result', id, changed, same, sameFrames, sameExternals };
 }
 
 /** The page's side of diff: the new result, sharing every unchanged part with `last`. */
 export function merge(reply: Extract<Reply, { type: 'result' }>, last: Result | null): Result {
   const out = { ...reply.changed } as Result;
+  for (const key of ERROR_HOLDERS) if (out[key]) (out as unknown as Record<string, unknown>)[key] = reviveErrors(out[key]);
   for (const key of reply.same) (out as unknown as Record<string, unknown>)[key] = (last as unknown as Record<string, unknown>)[key];
   if (reply.changed.frames) out.frames = reply.changed.frames.map((f, i) => (reply.sameFrames.includes(i) ? (last as Result).frames[i] : f));
   if (reply.changed.externals) out.externals = reply.changed.externals.map((f, i) => (reply.sameExternals.includes(i) ? (last as Result).externals[i] : f));
@@ -93,4 +103,36 @@ export function buffers(v: unknown, out = new Set<ArrayBuffer>(), seen = new Set
     for (const x of Array.isArray(v) ? v : Object.values(v)) buffers(x, out, seen);
   }
   return [...out];
+}
+
+/** A ProcrustesError as plain data: a structured clone keeps an Error's message, not its class,
+ * code or details (the comparison's and the scale-bar check's reasons are such errors). */
+interface SentError {
+  $procrustesError: { code: string; details: ErrorDetails };
+}
+
+/** `v` with every ProcrustesError under it as plain data, for postMessage (diff's reply holds
+ * them so, merge revives them). Nothing is mutated: parts that hold none are shared, the rest
+ * copied. */
+export function encodeErrors<T>(v: T): T {
+  if (v instanceof ProcrustesError) return { $procrustesError: { code: v.code, details: v.details } } satisfies SentError as T;
+  if (typeof v !== 'object' || v === null || ArrayBuffer.isView(v) || flat(v)) return v;
+  let copy: Record<string, unknown> | null = null;
+  for (const [k, x] of Object.entries(v)) {
+    const y = typeof x === 'object' && x !== null ? encodeErrors(x) : x;
+    if (!Object.is(y, x)) (copy ??= (Array.isArray(v) ? [...v] : { ...v }) as Record<string, unknown>)[k] = y;
+  }
+  return (copy ?? v) as T;
+}
+
+/** The inverse of encodeErrors, in place, on data just received. */
+export function reviveErrors<T>(v: T): T {
+  if (typeof v !== 'object' || v === null || ArrayBuffer.isView(v) || flat(v)) return v;
+  const sent = (v as Partial<SentError>).$procrustesError;
+  if (sent) return new ProcrustesError(sent.code, sent.details) as T;
+  for (const [k, x] of Object.entries(v)) {
+    const y = typeof x === 'object' && x !== null ? reviveErrors(x) : x;
+    if (!Object.is(y, x)) (v as Record<string, unknown>)[k] = y;
+  }
+  return v;
 }

@@ -256,7 +256,9 @@ function distances(residuals: Float64Array): Float64Array {
 function tests(s: wasm.Tests): { global: GlobalTest; tests: PointTests } {
   const dof = s.t3Dof;
   const criticals = s.t3Critical;
-  const full = Math.max(0, ...dof);
+  // A loop, not Math.max(...dof): a spread of 10⁵ arguments overflows a worker's stack.
+  let full = 0;
+  for (const d of dof) if (d > full) full = d;
   const at = dof.indexOf(full);
   return {
     global: {

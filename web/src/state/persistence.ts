@@ -30,11 +30,19 @@ export const KEYS = {
 /** Why this tab saves under its own key rather than the main copy. */
 export type DetachReason = 'other-tab' | 'link';
 
+/** Texts longer than this (UTF-16 units: 4 MB stored; a longer write stalls the page for tens of ms) are not stored: every browser's
+ * storage quota is smaller (5–10 MB). */
+export const MAX_STORED_CHARS = 2_000_000;
+
+function textChars(s: AppState): number {
+  return s.frames.reduce((n, f) => n + f.text.length, 0) + s.otherPoints.length + s.externals.reduce((n, e) => n + e.text.length, 0) + s.bars.text.length;
+}
+
 export type PersistStatus =
   | { kind: 'saved' }
   | { kind: 'memory' } // by design (embedded calculators): nothing to report
   | { kind: 'unavailable' } // storage blocked: work lives as long as the page
-  | { kind: 'failed'; at: string } // the last save did not fit
+  | { kind: 'failed'; at: string; chars?: number } // the last save did not fit (or was too large to try: chars)
   | { kind: 'detached'; reason: DetachReason };
 
 /** What load() found worth telling the user. */
@@ -143,6 +151,10 @@ export class Persistence {
   /** Saves the state where this tab keeps it; returns the new status. */
   save(state: AppState): PersistStatus {
     if (!this.local) return this.status;
+    // Far past any browser's quota: not even tried, so a million points do not cost a long
+    // serialisation on every edit only to be refused.
+    const chars = textChars(state);
+    if (chars > MAX_STORED_CHARS) return this.failed(chars);
     const text = toSession(state, this.now());
     if (this.status.kind === 'detached') {
       return this.write(KEYS.tab(this.tabId), text) ? this.status : this.failed();
@@ -236,7 +248,7 @@ export class Persistence {
     this.status = { kind: 'saved' };
   }
 
-  private failed(): PersistStatus {
+  private failed(chars?: number): PersistStatus {
     const at = this.now().toISOString();
     // Tiny, so it usually fits where the session did not; the copy it marks stays readable. A
     // storage full to the last byte takes not even that: this tab's sessionStorage (a quota of
@@ -246,8 +258,9 @@ export class Persistence {
       this.set(KEYS.stale, mark);
       this.sessionSet(KEYS.stale, mark);
     }
-    if (this.status.kind !== 'detached') this.status = { kind: 'failed', at };
-    return this.status.kind === 'detached' ? { kind: 'failed', at } : this.status;
+    const status: PersistStatus = chars === undefined ? { kind: 'failed', at } : { kind: 'failed', at, chars };
+    if (this.status.kind !== 'detached') this.status = status;
+    return this.status.kind === 'detached' ? status : this.status;
   }
 
   private staleFlag(): { failedAt: string } | null {

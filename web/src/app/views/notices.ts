@@ -21,6 +21,8 @@ function banner(c: Ctx, n: Notice): HTMLElement | null {
     case 'persist': {
       const s = n.status;
       if (s.kind === 'unavailable') return box('unavailable', false, t('notice.unavailable'));
+      if (s.kind === 'failed' && s.chars !== undefined)
+        return box('save-failed', true, t('notice.tooLarge', { size: (s.chars / 1e6).toFixed(1) }), button('toolbar.save', 'notice-save-session', act.saveSession));
       if (s.kind === 'failed') return box('save-failed', true, t('notice.saveFailed', { time: time(s.at) }));
       if (s.kind === 'detached' && s.reason === 'other-tab')
         return box('other-tab', true, t('notice.otherTab'), button('notice.loadStored', 'load-stored', act.returnToMain), button('notice.makeMain', 'make-main', act.makeMain));

@@ -19,6 +19,48 @@ export function selectLine(area: HTMLTextAreaElement, line: number): void {
 
 const title = (c: Ctx, i: number) => c.t(i === 0 ? 'pane.title.reference' : 'pane.title.station', { letter: frameLetter(i) });
 
+/** Texts longer than this are shown as a preview, not put in a textarea: a browser's text box
+ * takes seconds to lay out a few megabytes, and nobody edits 30 000 lines by hand. */
+export const EDITABLE_CHARS = 1_000_000;
+const PREVIEW_LINES = 12;
+
+/** The number of lines of `text` and its first `n` lines. */
+function lines(text: string, n: number): { count: number; head: string } {
+  let count = 1;
+  let end = -1;
+  for (let at = text.indexOf('\n'); at >= 0; at = text.indexOf('\n', at + 1)) {
+    if (count === n) end = at;
+    count++;
+  }
+  if (text.endsWith('\n')) count--;
+  return { count, head: end < 0 ? text : text.slice(0, end) };
+}
+
+/** Line `line` (1-based) of `text`, cut to a readable length. */
+export function lineOf(text: string, line: number): string {
+  let start = 0;
+  for (let k = 1; k < line; k++) {
+    const next = text.indexOf('\n', start);
+    if (next < 0) return '';
+    start = next + 1;
+  }
+  const end = text.indexOf('\n', start);
+  const s = text.slice(start, end < 0 ? undefined : end).replace(/\r$/, '');
+  return s.length > 200 ? `${s.slice(0, 200)}…` : s;
+}
+
+/** A large list: its size, its first lines, and no editing. */
+function preview(c: Ctx, i: number, textId: string, testLetter: string): HTMLElement {
+  const text = c.state.frames[i].text;
+  const { count, head } = lines(text, PREVIEW_LINES);
+  return h('div', { class: 'large-text', attrs: { id: textId, tabindex: 0, 'data-testid': `points-${testLetter}`, 'data-large': 'true', 'data-focus': `points-${i}` } },
+    h('p', { class: 'hint' }, c.t('pane.large', { count, size: (text.length / 1e6).toFixed(1) })),
+    h('p', { class: 'hint' }, c.t('pane.preview')),
+    h('pre', {}, head),
+    h('button', { attrs: { type: 'button', 'data-testid': `clear-${testLetter}`, 'data-focus': `clear-${i}` }, on: { click: () => c.act.replace({ ...c.state, frames: c.state.frames.map((f, k) => (k === i ? { ...f, text: '' } : f)) }) } }, c.t('pane.clear')),
+  );
+}
+
 function inputs(c: Ctx, i: number): HTMLElement {
   const { t, act } = c;
   const frame = c.state.frames[i];
@@ -26,12 +68,15 @@ function inputs(c: Ctx, i: number): HTMLElement {
   const nameId = nextId(`name-${letter}`);
   const textId = nextId(`points-${letter}`);
   const testLetter = letter.toLowerCase();
-  const area = h('textarea', {
-    id: textId,
-    attrs: { rows: 12, spellcheck: 'false', autocomplete: 'off', wrap: 'off', 'data-testid': `points-${testLetter}`, 'data-focus': `points-${i}` },
-    props: { value: frame.text },
-    on: { input: () => act.frame(i, { text: area.value }) },
-  });
+  const area: HTMLElement =
+    frame.text.length > EDITABLE_CHARS
+      ? preview(c, i, textId, testLetter)
+      : h('textarea', {
+          id: textId,
+          attrs: { rows: 12, spellcheck: 'false', autocomplete: 'off', wrap: 'off', 'data-testid': `points-${testLetter}`, 'data-focus': `points-${i}` },
+          props: { value: frame.text },
+          on: { input: () => act.frame(i, { text: (area as HTMLTextAreaElement).value }) },
+        });
   const open = (f: File) => act.openPoints(f, (text) => act.frame(i, { text }), title(c, i));
   const fileInput = h('input', {
     class: 'visually-hidden',
@@ -84,9 +129,13 @@ function status(c: Ctx, i: number, outcome: Outcome<FrameView> | null): HTMLElem
   if (!outcome.ok) {
     const line = outcome.error.details.line;
     const root = () => el.closest('.pane')?.querySelector<HTMLTextAreaElement>('textarea');
+    const text = c.state.frames[i].text;
+    const large = text.length > EDITABLE_CHARS;
     append(el, [
       h('p', { class: 'error', attrs: { role: 'alert' } }, errorText(t, outcome.error)),
-      typeof line === 'number' ? h('button', { attrs: { type: 'button' }, on: { click: () => { const a = root(); if (a) selectLine(a, line); } } }, t('pane.goToLine', { line })) : null,
+      // A large list has no text box to select the line in: the line itself is shown instead.
+      typeof line === 'number' && large ? h('p', { class: 'hint', attrs: { 'data-testid': `line-text-${testLetter}` } }, t('pane.lineText', { line, text: lineOf(text, line) })) : null,
+      typeof line === 'number' && !large ? h('button', { attrs: { type: 'button' }, on: { click: () => { const a = root(); if (a) selectLine(a, line); } } }, t('pane.goToLine', { line })) : null,
     ]);
     return el;
   }
