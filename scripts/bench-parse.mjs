@@ -1,8 +1,9 @@
 // parsePoints on 10³, 10⁵ and 10⁶ generated lines, in this Node process (V8, the engine of
 // Chromium), for each list format the parser's fast path reads. Not asserted anywhere.
-//   node scripts/bench-parse.mjs [module.ts] [--sizes=1000,100000,1000000] [--formats=comma,...]
+//   node scripts/bench-parse.mjs [module.ts] [--sizes=1000,100000,1000000] [--formats=comma|tab|...] [--browser]
 // The module defaults to web/src/lib/parse.ts, bundled with rolldown into a temporary file.
-import { mkdtempSync, rmSync } from 'node:fs';
+// --browser runs the same in headless Chromium (/usr/bin/chromium, or $CHROMIUM) instead of Node.
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -44,14 +45,39 @@ const dir = mkdtempSync(join(tmpdir(), 'bench-parse-'));
 try {
   const file = join(dir, 'parse.mjs');
   await build({ input: entry, output: { file, format: 'esm' }, logLevel: 'silent' });
-  const { parsePoints } = await import(pathToFileURL(file).href);
-  console.log(`parsePoints, ${entry.replace(`${process.cwd()}/`, '')}, Node ${process.version}`);
-  console.log(['format'.padEnd(18), ...sizes.map((n) => `${n.toLocaleString('en')} lines`.padStart(16))].join(' '));
-  for (const format of formats) {
-    const cells = [];
-    for (const n of sizes) {
+  const browser = args.includes('--browser');
+  let run;
+  let close = async () => {};
+  if (browser) {
+    const { chromium } = await import('playwright-core');
+    const b = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium' });
+    close = () => b.close();
+    const page = await b.newPage();
+    await page.goto('about:blank');
+    const code = readFileSync(file, 'utf8').replace(/^export \{[^}]*\};?\s*$/m, '');
+    await page.addScriptTag({ content: `${code}\nwindow.parsePoints = parsePoints;\nwindow.listText = ${listText.toString()};\nwindow.FORMATS = ${JSON.stringify(FORMATS)};` });
+    console.log(`parsePoints, ${entry.replace(`${process.cwd()}/`, '')}, ${await page.evaluate(() => navigator.userAgent.match(/(?:Headless)?Chrome\/[\d.]+/)?.[0])}`);
+    run = (n, format, runs) =>
+      page.evaluate(
+        ({ n, format, runs }) => {
+          const text = window.listText(n, format);
+          window.parsePoints(text);
+          let best = Infinity;
+          for (let r = 0; r < runs; r++) {
+            const t0 = performance.now();
+            const list = window.parsePoints(text);
+            best = Math.min(best, performance.now() - t0);
+            if (list.count !== n) throw new Error(`${format}: ${list.count} points, not ${n}`);
+          }
+          return best;
+        },
+        { n, format, runs },
+      );
+  } else {
+    const { parsePoints } = await import(pathToFileURL(file).href);
+    console.log(`parsePoints, ${entry.replace(`${process.cwd()}/`, '')}, Node ${process.version}`);
+    run = (n, format, runs) => {
       const text = listText(n, format);
-      const runs = n <= 1000 ? 200 : n <= 100_000 ? 10 : 3;
       parsePoints(text);
       let best = Infinity;
       for (let r = 0; r < runs; r++) {
@@ -60,10 +86,19 @@ try {
         best = Math.min(best, performance.now() - t0);
         if (list.count !== n) throw new Error(`${format}: ${list.count} points, not ${n}`);
       }
+      return best;
+    };
+  }
+  console.log(['format'.padEnd(18), ...sizes.map((n) => `${n.toLocaleString('en')} lines`.padStart(16))].join(' '));
+  for (const format of formats) {
+    const cells = [];
+    for (const n of sizes) {
+      const best = await run(n, format, n <= 1000 ? 200 : n <= 100_000 ? 10 : 3);
       cells.push(`${best.toFixed(best < 10 ? 2 : 0)} ms`.padStart(16));
     }
     console.log([format.padEnd(18), ...cells].join(' '));
   }
+  await close();
   const mb = (listText(1_000_000, 'comma').length / 1e6).toFixed(0);
   console.log(`(best of several runs; the 10⁶-line comma list is ${mb} MB)`);
 } finally {

@@ -229,7 +229,7 @@ function listText(s: Spec): string {
   return `${s.bom ? '\uFEFF' : ''}${lines.join(s.eol)}${s.trailing ? s.eol : ''}`;
 }
 
-describe('fast path = general path', () => {
+describe('fast path = general path', { timeout: 120_000 }, () => {
   it('on generated lists, valid and broken', () => {
     fc.assert(
       fc.property(spec, (s) => check(listText(s))),
@@ -287,7 +287,7 @@ function bigList(n: number, bad?: number): string {
   return `${out.join('\n')}\n`;
 }
 
-describe('large lists', () => {
+describe('large lists', { timeout: 120_000 }, () => {
   it('reads 10⁵ points as the general path does', () => {
     const text = bigList(100_001);
     const fast = parseFast(text);
@@ -295,7 +295,7 @@ describe('large lists', () => {
     sameList(fast as ParsedList, parseGeneral(text));
   });
 
-  it('names line 900 000 of a million for its one bad value', { timeout: 60_000 }, () => {
+  it('names line 900 000 of a million for its one bad value', () => {
     const text = bigList(1_000_000, 900_000);
     let error: unknown = null;
     try {

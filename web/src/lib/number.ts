@@ -102,7 +102,11 @@ const GROUPED = /^[+\-\u2212]?\d{1,3}(?:(?:,\d{3})+(?:\.\d*)?|(?:\.\d{3})+(?:,\d
 /** Trims white space but not U+FEFF, which String.prototype.trim would drop unseen. */
 export function trimSpace(text: string): string {
   // By index: a trailing-space regex would be quadratic on long inner runs of spaces.
-  const space = (i: number) => text.charCodeAt(i) !== 0xfeff && /\s/.test(text[i]);
+  const space = (i: number) => {
+    const c = text.charCodeAt(i);
+    // Printable ASCII is never white space: the regex only for the rest.
+    return c === 32 || ((c < 33 || c > 126) && c !== 0xfeff && /\s/.test(text[i]));
+  };
   let start = 0;
   let end = text.length;
   while (start < end && space(start)) start++;

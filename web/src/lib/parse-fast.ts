@@ -74,49 +74,51 @@ let numMark = 0;
  * decimal comma is allowed. This is exactly the part of number.ts's scan() grammar without digit
  * groups or U+2212, and the value is the same correctly rounded double: from the digits when
  * they are exact (at most 15 digits, a power of ten up to 22), from scan() itself otherwise.
- * Sets numEnd to where the number stops and numMark to its mark; NaN for anything else.
+ * Sets numEnd to where the number stops and numMark to its mark; NaN for anything else. It
+ * reads on to the line's end without a bound: the character there (CR, LF, or NaN past the
+ * text's end) stops any number.
  */
-function readNumber(text: string, i: number, end: number, commaAllowed: boolean): number {
+function readNumber(text: string, i: number, commaAllowed: boolean): number {
   const start = i;
-  let c = i < end ? text.charCodeAt(i) : 0;
+  let c = text.charCodeAt(i);
   let negative = false;
   if (c === 45 || c === 43) {
     negative = c === 45;
-    c = ++i < end ? text.charCodeAt(i) : 0;
+    c = text.charCodeAt(++i);
   }
   let m = 0;
   let digits = 0;
   while (c >= 48 && c <= 57) {
     m = m * 10 + (c - 48);
     digits++;
-    c = ++i < end ? text.charCodeAt(i) : 0;
+    c = text.charCodeAt(++i);
   }
   let mark = 0;
   let frac = 0;
   if (c === 46 || (c === 44 && commaAllowed)) {
     mark = c;
-    c = ++i < end ? text.charCodeAt(i) : 0;
+    c = text.charCodeAt(++i);
     while (c >= 48 && c <= 57) {
       m = m * 10 + (c - 48);
       digits++;
       frac++;
-      c = ++i < end ? text.charCodeAt(i) : 0;
+      c = text.charCodeAt(++i);
     }
   }
   if (digits === 0) return NaN;
   let exp = 0;
   if (c === 101 || c === 69) {
-    c = ++i < end ? text.charCodeAt(i) : 0;
+    c = text.charCodeAt(++i);
     let expNegative = false;
     if (c === 45 || c === 43) {
       expNegative = c === 45;
-      c = ++i < end ? text.charCodeAt(i) : 0;
+      c = text.charCodeAt(++i);
     }
     let expDigits = 0;
     while (c >= 48 && c <= 57) {
       if (exp < 1e6) exp = exp * 10 + (c - 48);
       expDigits++;
-      c = ++i < end ? text.charCodeAt(i) : 0;
+      c = text.charCodeAt(++i);
     }
     if (expDigits === 0) return NaN;
     if (expNegative) exp = -exp;
@@ -312,7 +314,7 @@ export class FastPass {
         const s = q;
         const role = roles[col];
         if (role > 0) {
-          const v = readNumber(text, q, end, commaAllowed);
+          const v = readNumber(text, q, commaAllowed);
           if (v !== v) return this.fail();
           if (numMark !== 0) {
             if (mark === 0) mark = numMark;
@@ -415,20 +417,20 @@ export class FastPass {
     if (ids === null || hashes === null) return false;
     let size = 16;
     while (size < 2 * n) size *= 2;
-    const mask = size - 1;
     const shift = 32 - Math.log2(size);
-    // Open addressing: 1 + the index of the ID in each slot, 0 for none.
-    const table = new Int32Array(size);
+    // Open addressing, two entries a slot: the hash, and 1 + the index of the ID (0: empty).
+    const table = new Int32Array(2 * size);
     for (let i = 0; i < n; i++) {
       const h: number = hashes[i];
       // The hash's high bits (Fibonacci hashing): FNV-1a's low bits mix poorly.
-      for (let k: number = Math.imul(h, 0x9e3779b1) >>> shift; ; k = (k + 1) & mask) {
-        const j = table[k] - 1;
+      for (let k: number = Math.imul(h, 0x9e3779b1) >>> shift; ; k = (k + 1) & (size - 1)) {
+        const j = table[2 * k + 1] - 1;
         if (j < 0) {
-          table[k] = i + 1;
+          table[2 * k] = h;
+          table[2 * k + 1] = i + 1;
           break;
         }
-        if (hashes[j] === h && ids[j] === ids[i]) return true;
+        if (table[2 * k] === h && ids[j] === ids[i]) return true;
       }
     }
     return false;
