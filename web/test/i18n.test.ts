@@ -14,6 +14,7 @@ import libEn from '../src/lib/catalogue/en.json';
 import libZh from '../src/lib/catalogue/zh.json';
 import { ProcrustesError } from '../src/lib/errors';
 import { fieldError, parseNumber } from '../src/lib/number';
+import { STAGES } from '../src/engine/control';
 import { RULES } from '../src/engine/verdict';
 import { ANGLE_UNITS, CENTRE_KINDS, MODEL_KINDS, SCALE_UNITS, SORT_COLUMNS, UNCERTAINTY_KINDS } from '../src/state/state';
 
@@ -304,6 +305,8 @@ describe('every catalogue key is used', () => {
     // µrad is written as `urad` in the key.
     'unc.angle.': ANGLE_UNITS.map((u) => (u === 'µrad' ? 'urad' : u)),
     'adj.centre.': CENTRE_KINDS,
+    // The progress bar's `progress.${stage}`.
+    'progress.': STAGES,
   };
 
   it('every computed key prefix in web/src is known to this test', () => {
