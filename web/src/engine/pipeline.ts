@@ -7,7 +7,7 @@ import { parseBars } from '../lib/bars';
 import { compareMethods, type Comparison, type ExternalInput } from '../lib/compare';
 import { pack, type PackedStrings } from '../lib/packed';
 import { coordinates, pairPoints, sigmas, type Pairing } from '../lib/pairing';
-import { parsePoints, summarise, type ListSummary, type ParsedList } from '../lib/parse';
+import { parseSteps, summarise, type ListSummary, type ParsedList } from '../lib/parse';
 import { checkBars, type BarCheck } from '../lib/scale-bars';
 import { applyTransform, fit } from '../lib/solver';
 import type { FitReport, Model, Statistics } from '../lib/types';
@@ -213,6 +213,14 @@ function moveOthers(report: FitReport, rig: Rigorous | null, lists: ParsedList[]
   return { count, ids: pack(ids), lines, xyz, sigma };
 }
 
+/** Runs a generator to its end. */
+function drain<T>(steps: Generator<unknown, T, void>): T {
+  for (;;) {
+    const r = steps.next();
+    if (r.done) return r.value;
+  }
+}
+
 /** Most points whose leave-one-out residual the fit computes in one call; above, it is
  * computed after the first result, in chunks with progress. */
 const LOO_LIMIT = 0xffff_ffff;
@@ -220,7 +228,28 @@ const LOO_LIMIT = 0xffff_ffff;
 /** A pipeline with its own stage caches; call it with each new state. `control` reports progress
  * and lets a newer request cancel this one between stages. */
 export function createEngine(): (state: AppState, control?: Control) => Promise<Result> {
-  const parseCached = memoText((text: string): Outcome<ParsedList> | null => (text.trim() === '' ? null : attempt(() => parsePoints(text))));
+  // Parsed lists by text, filled by parseAsync (in chunks, with progress) and read back by every
+  // later stage: an untick or a sort click parses nothing.
+  const parsedTexts = memoText((): { value?: Outcome<ParsedList> | null } => ({}), 16);
+  const parseCached = (text: string): Outcome<ParsedList> | null => {
+    const hit = parsedTexts(text);
+    if (!('value' in hit)) hit.value = text.trim() === '' ? null : attempt(() => drain(parseSteps(text)));
+    return hit.value as Outcome<ParsedList> | null;
+  };
+  const parseAsync = async (text: string, ctl: Control): Promise<Outcome<ParsedList> | null> => {
+    const hit = parsedTexts(text);
+    if ('value' in hit) return hit.value as Outcome<ParsedList> | null;
+    if (text.trim() === '') return (hit.value = null);
+    const steps = parseSteps(text);
+    for (;;) {
+      // A cancelled parse is not cached: the next run reads the text again.
+      const r = attempt(() => steps.next());
+      if (!r.ok) return (hit.value = r);
+      if (r.value.done) return (hit.value = { ok: true, value: r.value.value });
+      ctl.progress('parse', r.value.value.done, r.value.value.total);
+      await ctl.pause();
+    }
+  };
   const barsCached = memoText((text: string) => attempt(() => parseBars(text)));
   // One view per parsed list, kept while the list is: the page redraws a pane when its view changes.
   const viewCache = new WeakMap<Outcome<ParsedList>, Outcome<FrameView>>();
@@ -305,11 +334,10 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
     const ctl = control;
     ctl.progress('parse', 0, 1);
     const parsed: (Outcome<ParsedList> | null)[] = [];
-    for (const f of state.frames) {
-      parsed.push(parseCached(f.text));
-      await ctl.pause();
-    }
-    const externalLists = state.externals.map((e) => parseCached(e.text));
+    for (const f of state.frames) parsed.push(await parseAsync(f.text, ctl));
+    const externalLists: (Outcome<ParsedList> | null)[] = [];
+    for (const e of state.externals) externalLists.push(await parseAsync(e.text, ctl));
+    await parseAsync(state.otherPoints, ctl);
     const tol = nonNegative(state.tolerance.text);
     const tolerance = tol.ok && tol.value !== null ? tol.value * lengthFactor(state.tolerance.unit, state.residualUnit) : 0;
     const model = modelCached(state.model, state.fixedScale, state.fixedScaleUnit);
