@@ -41,6 +41,16 @@ export interface AppEnv {
   worker?: boolean;
 }
 
+/** Performance entries of the paint after a result (see App.measurePaint); at most this many of
+ * each name are kept. */
+const MAX_MEASURES = 100;
+const hasMarks = typeof performance !== 'undefined' && typeof performance.mark === 'function' && typeof performance.measure === 'function';
+
+function measure(name: string, start: number): void {
+  if (performance.getEntriesByName(name, 'measure').length >= MAX_MEASURES) performance.clearMeasures(name);
+  performance.measure(name, { start, end: performance.now() });
+}
+
 /** A run still going after this long shows the progress bar with Cancel. */
 const PROGRESS_DELAY_MS = 150;
 
@@ -286,6 +296,7 @@ export class App {
   /** Runs the engine on the current state; a newer run makes this one's answer moot. */
   private async compute(): Promise<void> {
     const run = ++this.computing;
+    let arrived = 0;
     const show = setTimeout(() => {
       if (run !== this.computing) return;
       this.progress ??= { stage: 'parse', done: 0, total: 1 };
@@ -299,6 +310,8 @@ export class App {
         if (shown) this.paintSoon();
       });
       if (result === null || run !== this.computing) return;
+      // The page thread's share of a refit starts here: the result has arrived (measurePaint).
+      arrived = hasMarks ? performance.now() : 0;
       this.result = result;
     } catch (e) {
       // A bug in the engine: said where the result would be, beside the lists as last read.
@@ -310,7 +323,21 @@ export class App {
     }
     this.progress = null;
     this.paint();
+    if (arrived) this.measurePaint(arrived);
     this.env.onResult?.(this.result);
+  }
+
+  /**
+   * Performance entries for a bench or the browser's profiler, from the result's arrival:
+   * `procrustes:render` to the DOM updated (the paint and the microtasks it queued), and
+   * `procrustes:frame` to the first task after the next frame (roughly, with the style, layout
+   * and paint of what changed). The worker's own time is in neither.
+   */
+  private measurePaint(start: number): void {
+    queueMicrotask(() => {
+      measure('procrustes:render', start);
+      requestAnimationFrame(() => setTimeout(() => measure('procrustes:frame', start), 0));
+    });
   }
 
   private progressFrame = 0;
