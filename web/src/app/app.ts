@@ -8,7 +8,7 @@ import { detectLang, isLang, langTag, translator, type Lang, type T } from '../i
 import { decodeFile } from '../lib/decode';
 import { exampleState } from './example';
 import { pageSections } from './layout';
-import { commands, type Commands } from './commands';
+import { commands, tooLarge, type Commands } from './commands';
 import { sortBy, toggle } from './reducers';
 import { Sections, type Actions, type Notice } from './view';
 import { KEYS, Persistence, type StorageLike } from '../state/persistence';
@@ -157,6 +157,11 @@ export class App {
       toggle: (id, inFit) => this.update(toggle(this.state, id, inFit)),
       sort: (column) => this.update(sortBy(this.state, column)),
       openPoints: (file, target, label) => {
+        const big = tooLarge(file);
+        if (big) {
+          this.addNotice({ kind: 'file-error', error: big, file: file.name, target: label });
+          return;
+        }
         file.arrayBuffer().then(
           (buf) => {
             try {

@@ -7,6 +7,7 @@ import { emptyState, type AppState } from '../state/state';
 import { copyText, download } from './dom';
 import { exampleState } from './example';
 import type { ExportKind } from '../engine/exports';
+import type { Failure } from '../state/outcome';
 import type { Notice } from './view';
 
 export interface CommandEnv {
@@ -31,6 +32,15 @@ export interface Commands {
   download(kind: ExportKind): void;
 }
 
+/** Largest file read (about 2.6 million points at 38 bytes a line): a larger one would hold the
+ * text several times over in page and worker memory, and may take the tab down with it. */
+export const MAX_FILE_BYTES = 100_000_000;
+
+/** The refusal of a file past MAX_FILE_BYTES, or null. */
+export function tooLarge(file: Blob): Failure | null {
+  return file.size > MAX_FILE_BYTES ? { code: 'file_too_large', details: { size: (file.size / 1e6).toFixed(0), limit: MAX_FILE_BYTES / 1e6 } } : null;
+}
+
 const hasWork = (s: AppState) => s.frames.some((f) => f.text.trim() !== '');
 
 export function commands(env: CommandEnv): Commands {
@@ -49,6 +59,11 @@ export function commands(env: CommandEnv): Commands {
     },
     openSession(file) {
       // A file that is not a session changes nothing; the notice says what is wrong with it.
+      const big = tooLarge(file);
+      if (big) {
+        env.notice({ kind: 'session-error', error: big, file: file.name });
+        return;
+      }
       file.text().then(
         (text) => {
           const r = readSession(text);

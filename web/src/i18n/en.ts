@@ -361,6 +361,7 @@ const ui = {
   'error.field_empty': 'a value is needed',
   'error.bar_nominal_missing': 'give the nominal length of the bar',
   'error.file_unreadable': 'the file could not be read',
+  'error.file_too_large': 'the file is {size} MB; the calculator reads files up to {limit} MB (about 2.6 million points)',
 
   'example.frameA': 'Station A (paper Table 1)',
   'example.frameB': 'Station B (paper Table 2)',

@@ -362,6 +362,7 @@ export const zh: Catalogue = {
   'error.field_empty': '需要输入数值',
   'error.bar_nominal_missing': '请给出标准尺的标称长度',
   'error.file_unreadable': '无法读取该文件',
+  'error.file_too_large': '文件大小为 {size} MB；计算器最多读取 {limit} MB 的文件（约 260 万个点）',
 
   'example.frameA': 'A 站 (论文表 1)',
   'example.frameB': 'B 站 (论文表 2)',
