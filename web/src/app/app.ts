@@ -78,6 +78,7 @@ export class App {
   private readonly commands: Commands;
   private frame = 0;
   private saveTimer: ReturnType<typeof setTimeout> | null = null;
+  private workerNoticed = false;
 
   constructor(
     private root: HTMLElement,
@@ -94,8 +95,7 @@ export class App {
     if (this.persistence.status.kind === 'unavailable') this.notices.push({ kind: 'persist', status: this.persistence.status });
     this.state = loaded.state ?? env.initial?.() ?? exampleState(this.t);
     if (env.initialNotice) this.notices.push({ kind: 'state-error', error: env.initialNotice });
-    const mode = this.engine.mode;
-    if (mode.kind === 'page' && mode.reason !== 'unsupported') this.notices.push({ kind: 'no-worker' });
+    this.noticeWorker();
     if (env.link) this.openLink(env.link, loaded.state);
     this.act = this.actions();
     this.commands = commands({
@@ -251,6 +251,19 @@ export class App {
     }
   }
 
+  /**
+   * Says once that the engine runs on the page thread although a worker was wanted. A policy
+   * can refuse the worker at once (connectEngine sees the SecurityError), or, as Chromium does
+   * for a worker-src violation, only later as the worker's error event: then the mode changes
+   * after the constructor, and the first result computed on the page thread brings the notice.
+   */
+  private noticeWorker(): void {
+    const mode = this.engine.mode;
+    if (this.workerNoticed || mode.kind !== 'page' || mode.reason === 'unsupported') return;
+    this.workerNoticed = true;
+    this.notices = [...this.notices, { kind: 'no-worker' }];
+  }
+
   private addNotice(n: Notice): void {
     this.notices = [...this.notices.filter((m) => m.kind !== n.kind || n.kind === 'file-error'), n];
     if (this.sections) this.schedule();
@@ -308,12 +321,20 @@ export class App {
       this.paint();
     }, PROGRESS_DELAY_MS);
     try {
-      const result = await this.engine.run(this.state, (p) => {
-        if (run !== this.computing) return;
-        const shown = this.progress !== null;
-        this.progress = p;
-        if (shown) this.paintSoon();
-      });
+      const result = await this.engine.run(
+        this.state,
+        (p) => {
+          if (run !== this.computing) return;
+          const shown = this.progress !== null;
+          this.progress = p;
+          if (shown) this.paintSoon();
+        },
+        (partial) => {
+          if (run !== this.computing) return;
+          this.result = partial;
+          this.paint();
+        },
+      );
       if (result === null || run !== this.computing) return;
       // The page thread's share of a refit starts here: the result has arrived (measurePaint).
       arrived = hasMarks ? performance.now() : 0;
@@ -326,6 +347,7 @@ export class App {
     } finally {
       clearTimeout(show);
     }
+    this.noticeWorker();
     this.progress = null;
     this.paint();
     if (arrived) this.measurePaint(arrived);

@@ -17,8 +17,9 @@ export interface Progress {
 export interface EngineClient {
   /** Where the pipeline runs; with the reason when it is the page thread. */
   readonly mode: { kind: 'worker' } | { kind: 'page'; reason: 'unsupported' | 'refused' | 'failed' };
-  /** The result for `state`, or null when a newer request or Cancel replaced it. */
-  run(state: AppState, onProgress: (p: Progress) => void): Promise<Result | null>;
+  /** The result for `state`, or null when a newer request or Cancel replaced it; `onPartial`
+   * gets a result worth showing while the run goes on. */
+  run(state: AppState, onProgress: (p: Progress) => void, onPartial?: (r: Result) => void): Promise<Result | null>;
   /** An export of the last result delivered, built where it lives. */
   exportText(kind: ExportKind, meta: { tool: string; version: string; created: string }): Promise<string | null>;
   /** Stops the run under way (the worker is ended and started afresh: its caches go). */
@@ -32,10 +33,13 @@ function pageEngine(reason: 'unsupported' | 'refused' | 'failed'): EngineClient 
   let last: { state: AppState; result: Result } | null = null;
   return {
     mode: { kind: 'page', reason },
-    async run(state, onProgress) {
+    async run(state, onProgress, onPartial) {
       const id = ++latest;
       const control: Control = {
         progress: (stage, done, total) => onProgress({ stage, done, total }),
+        partial: (r) => {
+          if (latest === id) onPartial?.(r);
+        },
         pause: async () => {
           await new Promise((r) => setTimeout(r, 0));
           if (latest !== id) throw new Cancelled();
@@ -65,6 +69,7 @@ interface Pending {
   resolve(r: Result | null): void;
   reject(e: Error): void;
   onProgress(p: Progress): void;
+  onPartial?(r: Result): void;
 }
 
 function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineClient): EngineClient {
@@ -87,7 +92,7 @@ function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineC
       e.preventDefault();
       console.warn('procrustes: the engine worker failed; computing on the page thread.', e.message);
       const page = (broken ??= fallback());
-      for (const [, p] of runs) page.run(p.state, p.onProgress).then(p.resolve, p.reject);
+      for (const [, p] of runs) page.run(p.state, p.onProgress, p.onPartial).then(p.resolve, p.reject);
       runs.clear();
       for (const [, r] of exports) r(null);
       exports.clear();
@@ -99,6 +104,9 @@ function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineC
     else if (m.type === 'export') {
       exports.get(m.id)?.(m.text);
       exports.delete(m.id);
+    } else if (m.type === 'result' && m.partial) {
+      last = merge(m, last);
+      runs.get(m.id)?.onPartial?.(last);
     } else {
       const p = runs.get(m.id);
       runs.delete(m.id);
@@ -125,12 +133,12 @@ function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineC
     get mode() {
       return broken ? broken.mode : { kind: 'worker' as const };
     },
-    run(state, onProgress) {
-      if (broken) return broken.run(state, onProgress);
+    run(state, onProgress, onPartial) {
+      if (broken) return broken.run(state, onProgress, onPartial);
       const id = ++nextId;
       const { state: elided, kept } = elideTexts(state, sent);
       return new Promise((resolve, reject) => {
-        runs.set(id, { state, resolve, reject, onProgress });
+        runs.set(id, { state, resolve, reject, onProgress, onPartial });
         worker.postMessage({ type: 'run', id, state: elided, kept } satisfies Request);
       });
     },

@@ -1,5 +1,6 @@
 // How a run of the pipeline reports progress and lets newer work cancel it: the worker passes a
 // control that posts progress and, at each pause, gives way to a newer request.
+import type { Result } from './pipeline';
 
 /** The pipeline's steps, as the progress bar names them. */
 export const STAGES = ['parse', 'fit', 'loo', 'adjust', 'sort', 'compare', 'others', 'export'] as const;
@@ -10,6 +11,8 @@ export interface Control {
   progress(stage: Stage, done: number, total: number): void;
   /** Lets other work in; rejects with `Cancelled` when this run has been superseded. */
   pause(): Promise<void>;
+  /** A result worth showing while the run goes on (a large fit before its leave-one-out). */
+  partial(result: Result): void;
 }
 
 /** Thrown at a pause of a run that a newer request (or Cancel) has replaced. */
@@ -22,4 +25,5 @@ export class Cancelled extends Error {
 export const noControl: Control = {
   progress: () => {},
   pause: () => Promise.resolve(),
+  partial: () => {},
 };

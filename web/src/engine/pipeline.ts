@@ -5,11 +5,11 @@
 // DOM-free; runs in the worker, or on the page thread where workers are forbidden.
 import { parseBars } from '../lib/bars';
 import { compareMethods, type Comparison, type ExternalInput } from '../lib/compare';
-import { pack, type PackedStrings } from '../lib/packed';
+import { pack, packedAt, type PackedStrings } from '../lib/packed';
 import { coordinates, pairPoints, sigmas, type Pairing } from '../lib/pairing';
 import { parseSteps, summarise, type ListSummary, type ParsedList } from '../lib/parse';
 import { checkBars, type BarCheck } from '../lib/scale-bars';
-import { applyTransform, fit } from '../lib/solver';
+import { applyTransform, duplicateWarnings, fitBuffers, leaveOneOut, PointBuffer, type BufferFit } from '../lib/solver';
 import type { FitReport, Model, Statistics } from '../lib/types';
 import { lengthFactor, type ResidualUnit } from '../lib/units';
 import { attempt, failure, type Failure, type Outcome } from '../state/outcome';
@@ -22,6 +22,7 @@ import { OVER_TOLERANCE, REJECTED, emptyResiduals, sortOrder, type Residuals } f
 import { frameCovariances, rigorous, type Rigorous } from './rigorous';
 import { noControl, type Control } from './control';
 import { verdictOf, type Verdict } from './verdict';
+import { plotsOf, type Plots } from './plots'; // plots: the charts' data, made here (views at scale)
 
 export interface Solved {
   report: FitReport;
@@ -82,6 +83,8 @@ export interface Result {
   verdict: Verdict | null;
   /** A short hash of everything the result depends on (reports and exports quote it). */
   inputHash: string;
+  /** plots: what the charts and the vector plot draw, small, once per fit (engine/plots.ts). */
+  plots?: Plots | null;
 }
 
 /** The model the state asks for, or why its fixed scale is refused. */
@@ -221,9 +224,66 @@ function drain<T>(steps: Generator<unknown, T, void>): T {
   }
 }
 
-/** Most points whose leave-one-out residual the fit computes in one call; above, it is
- * computed after the first result, in chunks with progress. */
-const LOO_LIMIT = 0xffff_ffff;
+/** Most points whose leave-one-out residuals the fit computes at once (about 1–2 µs a point);
+ * above, the first result is shown without them and they follow in chunks, with progress. */
+export const LOO_AT_ONCE = 20_000;
+const LOO_CHUNK = 50_000;
+
+/** A closed-form fit and, while its leave-one-out residuals are still to come, the wasm state
+ * that computes them. */
+interface Fitted {
+  report: FitReport;
+  pending: { buffer: PointBuffer; handle: BufferFit } | null;
+  /** The report with the leave-one-out residuals, once computed. */
+  complete: FitReport | null;
+}
+
+/** The common points' coordinates written straight into wasm memory, and fitted there. */
+function fitPairs(a: ParsedList, b: ParsedList, p: Pairing, model: Model, excluded: Set<string>): Fitted {
+  const n = p.count;
+  const buffer = new PointBuffer(n, { weighted: excluded.size > 0 });
+  try {
+    const [va, vb, w] = [buffer.a(), buffer.b(), buffer.weights()];
+    for (let i = 0; i < n; i++) {
+      for (let k = 0; k < 3; k++) {
+        va[3 * i + k] = a.xyz[3 * p.a[i] + k];
+        vb[3 * i + k] = b.xyz[3 * p.b[i] + k];
+      }
+      if (w) w[i] = excluded.has(packedAt(p.ids, i)) ? 0 : 1;
+    }
+    const atOnce = n <= LOO_AT_ONCE;
+    const handle = fitBuffers(buffer, { model, diagnosticsLimit: atOnce ? n : 0, copy: true });
+    if (atOnce) {
+      handle.free();
+      buffer.free();
+      return { report: handle.report, pending: null, complete: handle.report };
+    }
+    // Deferred diagnostics: the duplicate check now (a hash pass), leave-one-out by chunks.
+    const warnings = [...handle.report.warnings.filter((x) => x.code !== 'diagnostics_skipped'), ...duplicateWarnings(handle)];
+    return { report: { ...handle.report, warnings }, pending: { buffer, handle }, complete: null };
+  } catch (e) {
+    buffer.free();
+    throw e;
+  }
+}
+
+/** Fills in the leave-one-out residuals of a deferred fit, chunk by chunk. */
+async function completeFit(f: Fitted, ctl: Control): Promise<FitReport> {
+  if (f.complete) return f.complete;
+  const { buffer, handle } = f.pending as NonNullable<Fitted['pending']>;
+  const n = buffer.points;
+  const loo = new Float64Array(n);
+  for (let start = 0; start < n; start += LOO_CHUNK) {
+    ctl.progress('loo', start, n);
+    await ctl.pause();
+    loo.set(leaveOneOut(handle, start, Math.min(n, start + LOO_CHUNK)), start);
+  }
+  handle.free();
+  buffer.free();
+  f.pending = null;
+  f.complete = { ...f.report, leaveOneOut: loo };
+  return f.complete;
+}
 
 /** A pipeline with its own stage caches; call it with each new state. `control` reports progress
  * and lets a newer request cancel this one between stages. */
@@ -260,13 +320,22 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
     return v;
   };
   const pairing = memoLast((a: ParsedList, b: ParsedList) => attempt(() => pairPoints(a, b)));
-  const fitted = memoLast((a: ParsedList, b: ParsedList, p: Pairing, model: Model, excludedKey: string) => {
+  // The last fit only: a new one frees the wasm state of the one before (a run still using it
+  // has been superseded, and stops at its next pause before touching it).
+  let lastFit: { key: unknown[]; value: Outcome<Fitted> } | null = null;
+  const fitted = (...key: [ParsedList, ParsedList, Pairing, Model, string]): Outcome<Fitted> => {
+    if (lastFit && lastFit.key.every((x, i) => Object.is(x, key[i]))) return lastFit.value;
+    const old = lastFit?.value;
+    if (old?.ok && old.value.pending) {
+      old.value.pending.handle.free();
+      old.value.pending.buffer.free();
+      old.value.pending = null;
+    }
+    const [a, b, p, model, excludedKey] = key;
     const excluded = new Set(excludedKey === '' ? [] : (JSON.parse(excludedKey) as string[]));
-    const ids = p.ids;
-    const weights = new Float64Array(p.count).fill(1);
-    if (excluded.size) for (let i = 0; i < p.count; i++) if (excluded.has(ids.text.slice(i === 0 ? 0 : ids.ends[i - 1], ids.ends[i]))) weights[i] = 0;
-    return attempt(() => fit(coordinates(a, p.a), coordinates(b, p.b), { model, weights, diagnosticsLimit: LOO_LIMIT }));
-  });
+    lastFit = { key, value: attempt(() => fitPairs(a, b, p, model, excluded)) };
+    return lastFit.value;
+  };
   // The outcome itself is cached, not only the columns: views redraw when `result.fit` changes.
   const solved = memoLast(
     (r: FitReport, rig: Rigorous | null, p: Pairing, input: AppState['inputUnit'], residual: ResidualUnit, tolerance: number): Outcome<Solved> => ({
@@ -389,27 +458,54 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
     }
     await ctl.pause();
     current = state;
-    ctl.progress('adjust', 0, 1);
-    const adj = adjusted(a.value, b.value, p, model.value, f.value, adjustKey(state));
-    if (!adj.rig.ok && wanted(state, a.value, b.value)) {
-      out.fit = adj.rig;
-      sortTable(unfitted(p, excludedKey));
-      return out;
+    const want = wanted(state, a.value, b.value);
+    const closed = f.value.report;
+    // A large fit whose adjustment only adds the tests (no σ, nothing held): the closed form is
+    // shown first, and the leave-one-out residuals and the tests follow.
+    const early = !f.value.complete && !want;
+    let adj: { rig: Outcome<Rigorous>; report: FitReport } = { rig: failure('deferred'), report: closed };
+    if (!early) {
+      ctl.progress('adjust', 0, 1);
+      adj = adjusted(a.value, b.value, p, model.value, closed, adjustKey(state));
+      if (!adj.rig.ok && want) {
+        out.fit = adj.rig;
+        sortTable(unfitted(p, excludedKey));
+        return out;
+      }
     }
-    out.rigorousError = adj.rig.ok ? null : adj.rig.error;
     const report = adj.report;
-    out.fit = solved(report, adj.rig.ok ? adj.rig.value : null, p, state.inputUnit, state.residualUnit, tolerance);
-    if (out.fit.ok) sortTable(out.fit.value.residuals);
+    // The closed form shown carries its leave-one-out residuals once they are in.
+    const show = (complete: FitReport | null, rig: Rigorous | null) => {
+      out.rigorousError = early || adj.rig.ok ? null : adj.rig.error;
+      out.fit = solved(report === closed ? (complete ?? closed) : report, rig, p, state.inputUnit, state.residualUnit, tolerance);
+      if (out.fit.ok) sortTable(out.fit.value.residuals);
+    };
+    const rigOf = () => (adj.rig.ok ? adj.rig.value : null);
+    show(f.value.complete, rigOf());
     await ctl.pause();
     ctl.progress('compare', 0, 1);
     const ext = externalInputs(JSON.stringify(state.externals.map((e) => e.name)), ...externalLists);
     const fixedScale = model.value.kind === 'fixed_scale' ? model.value.scale : undefined;
     out.comparison = compared(a.value, b.value, p, report, fixedScale, ext);
+    if (out.fit.ok) out.plots = plotsOf(out.fit.value, out.comparison, tolerance); // plots (views at scale)
     if (state.bars.text.trim() !== '') out.bars = bars(out.comparison, barsCached(state.bars.text), nominal, uncertainty, ext);
     await ctl.pause();
     ctl.progress('others', 0, 1);
-    out.others = others(report, adj.rig.ok ? adj.rig.value : null, b.value, p, parseCached(state.otherPoints), adjustKey(state));
-    out.verdict = verdicts(out.fit.ok ? out.fit.value : null, tolerance, state.verdict.meanError, state.verdict.barRatio, out.bars?.ok ? out.bars.value : null);
+    const moveOthersOf = () => others(report, rigOf(), b.value, p, parseCached(state.otherPoints), adjustKey(state));
+    out.others = moveOthersOf();
+    const verdict = () => verdicts(out.fit?.ok ? out.fit.value : null, tolerance, state.verdict.meanError, state.verdict.barRatio, out.bars?.ok ? out.bars.value : null);
+    out.verdict = verdict();
+    if (f.value.complete) return out;
+    ctl.partial({ ...out });
+    const complete = await completeFit(f.value, ctl);
+    if (early) {
+      ctl.progress('adjust', 0, 1);
+      await ctl.pause();
+      adj = adjusted(a.value, b.value, p, model.value, closed, adjustKey(state));
+      out.others = moveOthersOf();
+    }
+    show(complete, rigOf());
+    out.verdict = verdict();
     return out;
   };
 }

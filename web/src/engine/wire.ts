@@ -16,7 +16,7 @@ export type Request =
 
 export type Reply =
   | { type: 'progress'; id: number; stage: Stage; done: number; total: number }
-  | { type: 'result'; id: number; changed: Partial<Result>; same: (keyof Result)[]; sameFrames: number[]; sameExternals: number[] }
+  | { type: 'result'; id: number; changed: Partial<Result>; same: (keyof Result)[]; sameFrames: number[]; sameExternals: number[]; partial?: boolean }
   | { type: 'export'; id: number; text: string | null }
   | { type: 'failed'; id: number; message: string };
 

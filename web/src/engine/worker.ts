@@ -36,24 +36,30 @@ export function serve(port: Port): void {
 
   const run = async (req: Extract<Request, { type: 'run' }>) => {
     const s = restoreTexts(req.state, req.kept, texts);
+    // The page keeps its copy of every stage that did not change; the rest is cloned here and
+    // its buffers moved, so the engine's caches stay intact.
+    const send = (result: Result, partial: boolean) => {
+      const reply = diff(req.id, result, lastSent);
+      const changed = structuredClone(reply.changed.fit ? { ...reply.changed, fit: forPage({ ...result }).fit } : reply.changed);
+      lastSent = result;
+      last = result;
+      state = s;
+      port.postMessage({ ...reply, changed, ...(partial ? { partial } : {}) }, buffers(changed));
+    };
     const control: Control = {
       progress: (stage, done, total) => port.postMessage({ type: 'progress', id: req.id, stage, done, total }),
       pause: async () => {
         await yieldTask();
         if (latest !== req.id) throw new Cancelled();
       },
+      partial: (result) => {
+        if (latest === req.id) send(result, true);
+      },
     };
     try {
       const result = await engine(s, control);
       if (latest !== req.id) return;
-      // The page keeps its copy of every stage that did not change; the rest is cloned here and
-      // its buffers moved, so the engine's caches stay intact.
-      const reply = diff(req.id, result, lastSent);
-      const changed = structuredClone(reply.changed.fit ? { ...reply.changed, fit: forPage({ ...result }).fit } : reply.changed);
-      last = result;
-      lastSent = result;
-      state = s;
-      port.postMessage({ ...reply, changed }, buffers(changed));
+      send(result, false);
     } catch (e) {
       if (e instanceof Cancelled) return;
       port.postMessage({ type: 'failed', id: req.id, message: e instanceof Error ? `${e.name}: ${e.message}` : String(e) });

@@ -1,8 +1,7 @@
 // Reductions that keep a chart's cost bounded whatever the number of points: the extremes of a
 // series per pixel column, the k worst points, and an even sample. DOM-free and allocation-light
-// (typed arrays only, one pass each), so they cost a few milliseconds at 10⁶ points and could run
-// in the worker unchanged; they run in the page because their output depends on the chart's
-// width and is a few kilobytes.
+// (typed arrays only, one pass each), so they cost a few milliseconds at 10⁶ points; they run in
+// the worker, once per fit (engine/plots.ts), and the page draws their few-kilobyte output.
 
 /** The extremes of one series per column; NaN where a column holds no counted point. */
 export interface ColumnExtremes {
@@ -141,4 +140,12 @@ export function drawnPoints(n: number, always: ArrayLike<number>, budget: number
   let o = 0;
   for (let i = 0; i < n; i++) if (chosen[i]) out[o++] = i;
   return out;
+}
+
+/** 1, 2 or 5 times a power of ten, the nearest to x on a log scale. */
+export function niceStep(x: number): number {
+  if (!(x > 0) || !Number.isFinite(x)) return 1;
+  const p = 10 ** Math.floor(Math.log10(x));
+  const steps = [1, 2, 5, 10].map((m) => m * p);
+  return steps.reduce((best, s) => (Math.abs(Math.log(s / x)) < Math.abs(Math.log(best / x)) ? s : best));
 }
