@@ -2,7 +2,7 @@
 // against a full sort, and the sample's determinism and spread.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { columnOf, columnRange, drawnPoints, evenSample, minMaxColumns, worstK } from '../src/app/views/decimate';
+import { columnOf, columnRange, drawnPoints, evenSample, minMaxColumns, worstK } from '../src/engine/decimate';
 
 /** Values with NaN and ±∞ among them, which never count. */
 const series = fc.array(fc.oneof({ weight: 8, arbitrary: fc.double({ noNaN: true, noDefaultInfinity: true, min: -1e9, max: 1e9 }) }, { weight: 1, arbitrary: fc.constantFrom(NaN, Infinity, -Infinity) }), { minLength: 0, maxLength: 400 });

@@ -505,6 +505,7 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
       out.others = moveOthersOf();
     }
     show(complete, rigOf());
+    if (out.fit.ok) out.plots = plotsOf(out.fit.value, out.comparison, tolerance); // plots (views at scale)
     out.verdict = verdict();
     return out;
   };

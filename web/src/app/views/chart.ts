@@ -9,7 +9,7 @@ import { fixed } from '../../lib/format';
 import { packedAt, type PackedStrings } from '../../lib/packed';
 import type { T } from '../../i18n/i18n';
 import { h } from '../dom';
-import { columnRange, minMaxColumns, worstK } from './decimate';
+import { columnRange, minMaxColumns, worstK } from '../../engine/decimate';
 import { niceStep } from './vectors';
 
 /** The points of one chart as columns, one entry per point in the order drawn (the pairing's):

@@ -10,7 +10,7 @@ import { IN_FIT } from '../../engine/residuals';
 import { packedAt, type PackedStrings } from '../../lib/packed';
 import { append, h, nextId } from '../dom';
 import type { Ctx, Section } from '../view';
-import { drawnPoints, worstK } from './decimate';
+import { drawnPoints, worstK } from '../../engine/decimate';
 
 /** Up to this many points every arrow is drawn. */
 export const ALL_ARROWS = 600;
