@@ -487,7 +487,7 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
     const ext = externalInputs(JSON.stringify(state.externals.map((e) => e.name)), ...externalLists);
     const fixedScale = model.value.kind === 'fixed_scale' ? model.value.scale : undefined;
     out.comparison = compared(a.value, b.value, p, report, fixedScale, ext);
-    if (out.fit.ok) out.plots = plotsOf(out.fit.value, out.comparison, tolerance); // plots (views at scale)
+    if (out.fit?.ok) out.plots = plotsOf(out.fit.value, out.comparison, tolerance); // plots (views at scale)
     if (state.bars.text.trim() !== '') out.bars = bars(out.comparison, barsCached(state.bars.text), nominal, uncertainty, ext);
     await ctl.pause();
     ctl.progress('others', 0, 1);
@@ -505,7 +505,7 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
       out.others = moveOthersOf();
     }
     show(complete, rigOf());
-    if (out.fit.ok) out.plots = plotsOf(out.fit.value, out.comparison, tolerance); // plots (views at scale)
+    if (out.fit?.ok) out.plots = plotsOf(out.fit.value, out.comparison, tolerance); // plots (views at scale)
     out.verdict = verdict();
     return out;
   };
