@@ -19,9 +19,10 @@ export function selectLine(area: HTMLTextAreaElement, line: number): void {
 
 const title = (c: Ctx, i: number) => c.t(i === 0 ? 'pane.title.reference' : 'pane.title.station', { letter: frameLetter(i) });
 
-/** Texts longer than this are shown as a preview, not put in a textarea: a browser's text box
- * takes seconds to lay out a few megabytes, and nobody edits 30 000 lines by hand. */
-export const EDITABLE_CHARS = 1_000_000;
+/** Texts longer than this (about 6 500 lines) are shown as a preview, not put in a textarea:
+ * Chromium takes ~0.3 s to lay out a text box of 10 000 lines (test-artifacts/ta.mjs), ~0.6 s
+ * for 20 000, and nobody edits that many lines by hand. */
+export const EDITABLE_CHARS = 250_000;
 const PREVIEW_LINES = 12;
 
 /** The number of lines of `text` and its first `n` lines. */
