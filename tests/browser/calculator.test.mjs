@@ -65,7 +65,12 @@ test('c. Unticking point 8 refits at once; a fresh page without point 8 agrees',
   const row8 = page.locator('[data-testid="residual-row"][data-id="8"]');
   // [order, id, dx, dy, dz, |d|, leave-one-out |d|]
   const rowFigures = () => row8.locator('[data-raw]').allInnerTexts();
-  const looBefore = (await rowFigures())[6];
+  // The result arrives from the engine after the page is up: wait for the row's figures.
+  const looBefore = await eventually(async () => {
+    const loo = (await rowFigures())[6];
+    assert.match(loo ?? '', /^\d+\.\d$/, `leave-one-out |d| of point 8 before: ${loo}`);
+    return loo;
+  });
   const before = await figures(page);
   await page.getByRole('checkbox', { name: 'Use point 8 in the fit' }).uncheck();
   await eventually(async () => assert.equal(await cell(page, 'stat-n'), '8 / 9'));

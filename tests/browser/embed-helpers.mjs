@@ -60,8 +60,12 @@ export async function textOf(locator, text) {
 
 const sha256 = (text) => `'sha256-${createHash('sha256').update(text, 'utf8').digest('base64')}'`;
 
-/** The strict policy for `html`, allowing exactly its inline <script> and <style> blocks by hash. */
-export function strictCsp(html) {
+/**
+ * The strict policy for `html`, allowing exactly its inline <script> and <style> blocks by hash,
+ * and workers from blob: URLs (the engine's worker is the calculator's own script as a Blob).
+ * `worker: false` leaves worker-src out, so workers fall back to script-src, which refuses blob:.
+ */
+export function strictCsp(html, { worker = true } = {}) {
   const blocks = (re) => [...html.matchAll(re)].map((m) => sha256(m[1]));
   const scripts = blocks(/<script\b(?![^>]*\bsrc=)[^>]*>([\s\S]*?)<\/script>/gi);
   const styles = blocks(/<style\b[^>]*>([\s\S]*?)<\/style>/gi);
@@ -71,19 +75,26 @@ export function strictCsp(html) {
     `style-src 'self' ${styles.join(' ')}`.trim(),
     "img-src 'self' data: blob:",
     "connect-src 'none'",
+    ...(worker ? ['worker-src blob:'] : []),
   ].join('; ');
 }
 
 export const ORIGIN = 'http://csp.test';
 
+/** The worker violation a policy without worker-src reports, as strictPage records violations. */
+export const WORKER_VIOLATION = /^worker-src blob /;
+
 /**
- * Serves `files` (path → { body, type }) at ORIGIN, HTML under strictCsp, and aborts any other
- * request. Returns the page and a check that no violation, CSP console error or stray request
- * happened.
+ * Serves `files` (path → { body, type }) at ORIGIN, HTML under strictCsp (`options` as there),
+ * and aborts any other request. Returns the page, a check that no violation, CSP console error
+ * or stray request happened, the workers the page started (playwright's page.on('worker')), and
+ * `problems()`: what clean() checks, to read where a violation is expected.
  */
-export async function strictPage(t, browser, files) {
+export async function strictPage(t, browser, files, options = {}) {
   const page = await openPage(t, browser);
   const problems = [];
+  const workers = [];
+  page.on('worker', (w) => workers.push(w));
   await page.addInitScript(() => {
     window.__violations = [];
     document.addEventListener('securitypolicyviolation', (e) => window.__violations.push(`${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}`));
@@ -99,14 +110,12 @@ export async function strictPage(t, browser, files) {
       return route.abort();
     }
     const headers = { 'content-type': file.type };
-    if (file.type.startsWith('text/html')) headers['content-security-policy'] = strictCsp(file.body);
+    if (file.type.startsWith('text/html')) headers['content-security-policy'] = strictCsp(file.body, options);
     return route.fulfill({ status: 200, headers, body: file.body });
   });
-  const clean = async () => {
-    const violations = await page.evaluate(() => window.__violations);
-    assert.deepEqual([...problems, ...violations], [], 'CSP violations or network requests');
-  };
-  return { page, clean };
+  const all = async () => [...problems, ...(await page.evaluate(() => window.__violations))];
+  const clean = async () => assert.deepEqual(await all(), [], 'CSP violations or network requests');
+  return { page, clean, workers, problems: all };
 }
 
 export const html = (body) => ({ body, type: 'text/html; charset=utf-8' });
