@@ -1,6 +1,7 @@
 // The user's work is never lost silently: refused session files change nothing, a full storage
 // and a stale copy are reported, two tabs keep both their works, a share link leaves the stored
-// work untouched, and a sandboxed frame without storage still calculates and says so.
+// work untouched, and a sandboxed frame without storage still calculates and says so, with its
+// engine in a worker.
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { createServer } from 'node:http';
@@ -213,4 +214,32 @@ test('the single page in an iframe sandboxed without storage calculates and says
   assert.match(await frame.getByTestId('param-scale').innerText(), /1\.000012917551/);
   assert.deepEqual(errors, []);
   assert.ok(SINGLE_URL.startsWith('file://'));
+});
+
+test('the single page in an iframe sandboxed with allow-scripts only (an opaque origin) runs its engine in a worker', async (t) => {
+  const url = await serveSandboxed(t, 'allow-scripts');
+  const context = await newContext(browser);
+  const page = await context.newPage();
+  const errors = [];
+  const workers = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('worker', (w) => workers.push(w));
+  t.after(() => context.close());
+  await page.goto(url);
+  const frame = page.frameLocator('#calc');
+  assert.equal(await page.frames().find((f) => f !== page.mainFrame()).evaluate(() => origin), 'null', 'the frame is not of an opaque origin');
+  await eventually(async () => assert.match(await frame.getByTestId('param-scale').innerText(), /1\.000012917551/), 10_000);
+  // The worker was started from the frame's own script as a blob: URL of the opaque origin, and
+  // it is the engine's; the page-thread fallback would say so in a notice.
+  assert.equal(workers.length, 1, `workers: ${workers.map((w) => w.url())}`);
+  assert.match(workers[0].url(), /^blob:null\//);
+  assert.equal(await workers[0].evaluate(() => self.name), 'procrustes-engine');
+  assert.equal(await frame.getByTestId('notice-no-worker').count(), 0);
+  // A refit goes through the worker too.
+  await frame.getByRole('checkbox', { name: 'Use point 8 in the fit' }).uncheck();
+  await eventually(async () => assert.match(await frame.getByTestId('stat-n').innerText(), /8 \/ 9/));
+  assert.doesNotMatch(await frame.getByTestId('param-scale').innerText(), /1\.000012917551/);
+  assert.equal(await frame.getByTestId('notice-no-worker').count(), 0);
+  assert.equal(workers.length, 1);
+  assert.deepEqual(errors, []);
 });

@@ -8,11 +8,37 @@ let browser;
 before(async () => { browser = await launch(); });
 after(() => browser?.close());
 
+/** The example page, and the engine workers it started (each calculator starts its own). */
 const open = async (t, name) => {
   const page = await openPage(t, browser);
+  const workers = [];
+  page.on('worker', (w) => workers.push(w));
   await page.goto(fileUrl('examples', 'embed', name));
-  return page;
+  return Object.assign(page, { workers });
 };
+
+/** `count` calculators ran their engine in a worker (blob: URLs of the opaque file:// and
+ * sandboxed origins), and none says it computes on the page thread. */
+async function inWorkers(page, roots, count) {
+  await eventually(() => assert.equal(page.workers.length, count, `workers: ${page.workers.map((w) => w.url())}`));
+  for (const w of page.workers) {
+    assert.match(w.url(), /^blob:null\//);
+    assert.equal(await w.evaluate(() => self.name), 'procrustes-engine');
+  }
+  for (const root of roots) assert.equal(await root.getByTestId('notice-no-worker').count(), 0);
+}
+
+async function eventually(check, timeout = 5000) {
+  const end = Date.now() + timeout;
+  for (;;) {
+    try {
+      return await check();
+    } catch (e) {
+      if (Date.now() > end) throw e;
+      await new Promise((r) => setTimeout(r, 50));
+    }
+  }
+}
 
 test('confluence.html: the iframe widget and the compact element', async (t) => {
   const page = await open(t, 'confluence.html');
@@ -26,6 +52,8 @@ test('confluence.html: the iframe widget and the compact element', async (t) => 
   assert.equal(await el.getByTestId('tolerance').inputValue(), '40');
   assert.equal(await el.locator('.comparison').isVisible(), false);
   assert.equal(await el.getByTestId('residual-table').isVisible(), true);
+  // The widget in its sandboxed frame and the element on the page, each with its worker.
+  await inWorkers(page, [frame, el], 2);
 });
 
 test('mediawiki.html: the widget in Chinese', async (t) => {
@@ -35,6 +63,7 @@ test('mediawiki.html: the widget in Chinese', async (t) => {
   // The widget is marked embedded, so the calculator's root (not <html>) carries the language.
   assert.equal(await frame.locator('#app').getAttribute('lang'), 'zh-Hans');
   assert.equal(await frame.getByTestId('lang').inputValue(), 'zh');
+  await inWorkers(page, [frame], 1);
 });
 
 test('intranet.html: the element with a preset script, and the page reading its result event', async (t) => {
@@ -47,4 +76,5 @@ test('intranet.html: the element with a preset script, and the page reading its 
   assert.ok(paper.ids.includes(await page.locator('#worst').innerText()));
   // Not compact: the comparison is there.
   assert.equal(await el.locator('.comparison').isVisible(), true);
+  await inWorkers(page, [el], 1);
 });
