@@ -58,6 +58,25 @@ test('compare charts: one figure with a chart per method, all the same size', as
   assert.deepEqual(titles, ['7-parameter', '6-parameter rigid', 'Tracker software (paper Table 3)']);
 });
 
+test('compare: an added external result is named as empty until points are pasted, and Remove takes it out', async (t) => {
+  // The section redraws with the new list of externals before the engine's result for it has
+  // arrived; the page must not throw meanwhile (openApp fails the test on a page error).
+  const { page } = await openApp(t, browser);
+  await eventually(async () => assert.equal(await page.getByTestId('compare-row').count(), 3));
+  await page.getByTestId('add-external').click();
+  assert.equal(await page.getByTestId('external').count(), 2);
+  const notes = page.getByTestId('compare-notes');
+  await eventually(async () => {
+    assert.equal(await notes.count(), 1, 'no notes under the comparison');
+    assert.match(await notes.innerText(), /External result 2: no points pasted yet/);
+  });
+  assert.equal(await page.getByTestId('compare-row').count(), 3);
+  await page.getByRole('button', { name: 'Remove External result 2' }).click();
+  assert.equal(await page.getByTestId('external').count(), 1);
+  await eventually(async () => assert.equal(await notes.count(), 0));
+  assert.equal(await page.getByTestId('compare-row').count(), 3);
+});
+
 // Bars in B: from near the first common points, along unit directions (2,1,2)/3 etc., at the
 // nominal length plus a few µm.
 const NOMINAL = 1001.573;
