@@ -5,7 +5,7 @@ import { unitSlug } from '../lib/units';
 import { group, type Section } from './view';
 import { adjustment } from './views/adjustment';
 import { bars } from './views/bars';
-import { errorChart, chartRange, type ChartData } from './views/chart';
+import { errorChart } from './views/chart';
 import { comparison } from './views/compare';
 import { footer, header, toolbarNote } from './views/header';
 import { notices } from './views/notices';
@@ -19,18 +19,16 @@ import { results } from './views/results';
 import { statistics } from './views/statistics';
 import { vectors } from './views/vectors';
 
-/** The per-axis chart of the fit, under the residual table. */
+/** The per-axis chart of the fit, under the residual table: drawn from the plot the engine made
+ * once per fit (result.plots), so that a redraw costs the same at 10⁶ points as at 9. */
 const chart: Section = {
-  deps: (c) => [c.lang, c.result.fit, c.result.pairing, c.state.decimals, c.result.tolerance],
+  deps: (c) => [c.lang, c.result.fit?.ok, c.result.plots?.chart, c.state.decimals, c.state.residualUnit, c.result.tolerance],
   render: (c) => {
     const el = h('section', { class: 'charts', attrs: { 'aria-label': c.t('chart.title') } });
-    const fit = c.result.fit;
-    if (!fit?.ok || !c.result.pairing?.ok) return el;
-    // The residual table's own columns, not copied.
-    const r = fit.value.residuals;
-    const data: ChartData = { ids: r.ids, dx: r.dx, dy: r.dy, dz: r.dz, flags: r.flags };
+    const plot = c.result.fit?.ok ? c.result.plots?.chart : null;
+    if (!plot) return el;
     const unit = c.t(`units.${unitSlug(c.state.residualUnit)}`);
-    el.append(errorChart(c.t, data, { title: h('span', {}, c.t('chart.title')), unit, tolerance: c.result.tolerance, decimals: c.state.decimals, range: chartRange([data], c.result.tolerance) }));
+    el.append(errorChart(c.t, plot, { title: h('span', {}, c.t('chart.title')), unit, tolerance: c.result.tolerance, decimals: c.state.decimals, range: plot.range }));
     return el;
   },
 };

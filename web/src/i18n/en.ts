@@ -230,6 +230,7 @@ const ui = {
   'compare.externalName': 'Name of the external result',
   'compare.externalPoints': 'B\'s common points carried into A by another tool (ID, x, y, z)',
   'compare.missing': '{name}: no coordinates for {ids}',
+  'compare.missingMore': '{name}: no coordinates for {ids} and {more} more points',
   'compare.failed': '{name}: {message}',
   'compare.charts': 'Per-axis errors by method (same scale)',
   'compare.externalDefault': 'External result {n}',

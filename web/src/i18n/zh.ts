@@ -231,6 +231,7 @@ export const zh: Catalogue = {
   'compare.externalName': '外部结果名称',
   'compare.externalPoints': '由其他软件转换到 A 的 B 站公共点 (点号, x, y, z)',
   'compare.missing': '{name}：缺少 {ids} 的坐标',
+  'compare.missingMore': '{name}：缺少 {ids} 及另外 {more} 个点的坐标',
   'compare.failed': '{name}：{message}',
   'compare.charts': '各方法的各轴误差 (相同刻度)',
   'compare.externalDefault': '外部结果 {n}',

@@ -4,35 +4,12 @@
 // for the picture. Above DECIMATE_ABOVE points the bars become the range of dx, dy and dz per
 // pixel column (and the largest |d|), and only the worst and flagged points are drawn one by
 // one, so the drawing costs the same at 10⁴ points as at 10⁶.
-import { IN_FIT, REJECTED } from '../../engine/residuals';
+import { CHART_COLUMNS, POINT_FLAGGED, POINT_IN_FIT, columnRange, niceStep, type ChartPlot, type ChartPoints } from '../../engine/plots';
 import { fixed } from '../../lib/format';
-import { packedAt, type PackedStrings } from '../../lib/packed';
 import type { T } from '../../i18n/i18n';
 import { h } from '../dom';
-import { columnRange, minMaxColumns, worstK } from '../../engine/decimate';
-import { niceStep } from './vectors';
 
-/** The points of one chart as columns, one entry per point in the order drawn (the pairing's):
- * the residual table's own arrays can be passed as they are. */
-export interface ChartData {
-  ids: PackedStrings;
-  dx: Float64Array;
-  dy: Float64Array;
-  dz: Float64Array;
-  /** Bits of engine/residuals: IN_FIT (points out of the fit are drawn apart, their |d| hollow,
-   * no bars, and do not set the scale) and REJECTED (always drawn one by one). Whether a point
-   * is over the tolerance is read from this chart's own |d|. */
-  flags: Uint8Array;
-}
-
-/** Above this many points the chart is drawn decimated: a bar is then under 1.5 px wide anyway,
- * and the per-point drawing costs about 65 ms per 1000 points and chart in Chromium. */
-export const DECIMATE_ABOVE = 500;
-/** Points in the fit with the largest |d| drawn one by one in the decimated chart. */
-const WORST = 10;
-/** At most this many flagged points (out of the fit, over the tolerance, rejected) drawn one by
- * one, the largest |d| first. */
-const FLAGGED = 100;
+export { DECIMATE_ABOVE } from '../../engine/plots';
 
 export interface ChartOptions {
   /** Drawn above the chart as HTML, so user text stays marked as data. */
@@ -40,36 +17,8 @@ export interface ChartOptions {
   unit: string;
   tolerance: number;
   decimals: number;
-  /** Half-height of the y scale; charts compared side by side share it. */
+  /** Half-height of the y scale (the plot's own, or one that charts side by side share). */
   range: number;
-}
-
-const inFit = (data: ChartData, i: number) => (data.flags[i] & IN_FIT) !== 0;
-
-/** Half-height that shows every residual of the points in the fit (and their |d|) and the
- * tolerance, with a margin. */
-export function chartRange(sets: ChartData[], tolerance: number): number {
-  let m = tolerance;
-  for (const s of sets) {
-    const n = s.dx.length;
-    for (let i = 0; i < n; i++) {
-      if (!(s.flags[i] & IN_FIT)) continue;
-      const d = Math.sqrt(s.dx[i] * s.dx[i] + s.dy[i] * s.dy[i] + s.dz[i] * s.dz[i]);
-      if (d > m) m = d;
-    }
-  }
-  return m > 0 && Number.isFinite(m) ? m * 1.15 : 1;
-}
-
-/** The four columns drawn: bars of dx, dy, dz and |d| of the points in the fit, and the |d| of
- * points out of the fit, held inside the scale so they stay visible. */
-function columns(data: ChartData, range: number): Float64Array[] {
-  const n = data.dx.length;
-  const pick = (arr: Float64Array) => Float64Array.from({ length: n }, (_, i) => (inFit(data, i) ? arr[i] : NaN));
-  const d = Float64Array.from({ length: n }, (_, i) => Math.hypot(data.dx[i], data.dy[i], data.dz[i]));
-  const dIn = Float64Array.from(d, (v, i) => (inFit(data, i) ? v : NaN));
-  const dOut = Float64Array.from(d, (v, i) => (inFit(data, i) ? NaN : Math.min(v, range * 0.97)));
-  return [pick(data.dx), pick(data.dy), pick(data.dz), dIn, dOut];
 }
 
 /** dx, dy, dz, |d| and out of the fit; the same colours are in styles.css for the key. */
@@ -116,14 +65,28 @@ function frame(svg: SVGElement, o: ChartOptions, Y: (v: number) => number): void
   svg.append(el('rect', { x: BOX.left, y: BOX.top, width: pw, height: ph, fill: 'none', stroke: '#d5dae0' }));
 }
 
-/** One point's figures for the hover read-out (IDs and numbers: data, the same in every language). */
-function pointFigures(data: ChartData, o: ChartOptions, i: number): string {
-  return `${packedAt(data.ids, i)}: dx ${fixed(data.dx[i], o.decimals)}, dy ${fixed(data.dy[i], o.decimals)}, dz ${fixed(data.dz[i], o.decimals)}, |d| ${fixed(Math.hypot(data.dx[i], data.dy[i], data.dz[i]), o.decimals)} ${o.unit}`;
+/** Point j's figures for the hover read-out (IDs and numbers: data, the same in every language);
+ * built when hovered, not per point drawn. */
+function pointFigures(p: ChartPoints, o: ChartOptions, j: number): string {
+  return `${p.ids[j]}: dx ${fixed(p.dx[j], o.decimals)}, dy ${fixed(p.dy[j], o.decimals)}, dz ${fixed(p.dz[j], o.decimals)}, |d| ${fixed(p.d[j], o.decimals)} ${o.unit}`;
 }
 
-function draw(t: T, data: ChartData, o: ChartOptions, readout: HTMLElement): SVGElement {
-  const n = data.dx.length;
-  const [dx, dy, dz, dIn, dOut] = columns(data, o.range);
+/** Hover read-outs of the marks under `svg`: one pair of listeners for the whole chart, each
+ * mark naming its point in data-j. */
+function readOut(svg: SVGElement, p: ChartPoints, o: ChartOptions, readout: HTMLElement): void {
+  svg.addEventListener('mouseover', (e) => {
+    const j = (e.target as Element).getAttribute?.('data-j');
+    if (j !== null && j !== undefined) readout.replaceChildren(pointFigures(p, o, Number(j)));
+  });
+  svg.addEventListener('mouseout', (e) => {
+    if ((e.target as Element).getAttribute?.('data-j') !== null) readout.replaceChildren();
+  });
+}
+
+/** A few points: grouped bars of dx, dy and dz and |d| per point, every point's ID while they fit. */
+function draw(t: T, plot: ChartPlot, o: ChartOptions, readout: HTMLElement): SVGElement {
+  const p = plot.points;
+  const n = plot.count;
   const pw = W - BOX.left - BOX.right;
   const ph = H - BOX.top - BOX.bottom;
   const X = (x: number) => BOX.left + ((x + 0.5) / Math.max(n, 1)) * pw;
@@ -133,40 +96,34 @@ function draw(t: T, data: ChartData, o: ChartOptions, readout: HTMLElement): SVG
   // Every ID while they fit; beyond that every k-th.
   const every = Math.max(1, Math.ceil(n / 40));
   const slot = pw / Math.max(n, 1);
-  for (let i = 0; i < n; i++) {
-    const id = packedAt(data.ids, i);
+  for (let j = 0; j < p.index.length; j++) {
+    const i = p.index[j];
+    const used = (p.mask[j] & POINT_IN_FIT) !== 0;
     const g = el('g', { class: 'chart-point' });
-    [dx, dy, dz].forEach((col, k) => {
-      const v = col[i];
-      if (!Number.isFinite(v)) return;
-      const x = X(i) + ((k - 1) * BAR - BAR / 2 + 0.04) * slot;
-      const [y0, y1] = [Y(Math.max(v, 0)), Y(Math.min(v, 0))];
-      g.append(el('rect', { x, y: y0, width: BAR * 0.92 * slot, height: Math.max(y1 - y0, 0.5), fill: COLORS[k] }));
-    });
-    if (Number.isFinite(dIn[i])) g.append(el('circle', { cx: X(i), cy: Y(dIn[i]), r: 3.2, fill: D_COLOR }));
-    if (Number.isFinite(dOut[i])) g.append(el('circle', { cx: X(i), cy: Y(dOut[i]), r: 3.2, fill: '#fff', stroke: OUT_COLOR, 'stroke-width': 1.5 }));
+    if (used) {
+      [p.dx[j], p.dy[j], p.dz[j]].forEach((v, k) => {
+        if (!Number.isFinite(v)) return;
+        const x = X(i) + ((k - 1) * BAR - BAR / 2 + 0.04) * slot;
+        const y0 = Y(Math.max(v, 0));
+        const y1 = Y(Math.min(v, 0));
+        g.append(el('rect', { x, y: y0, width: BAR * 0.92 * slot, height: Math.max(y1 - y0, 0.5), fill: COLORS[k] }));
+      });
+    }
+    const d = p.d[j];
+    if (Number.isFinite(d)) {
+      // Points out of the fit are held inside the scale so they stay visible.
+      g.append(used
+        ? el('circle', { cx: X(i), cy: Y(d), r: 3.2, fill: D_COLOR })
+        : el('circle', { cx: X(i), cy: Y(Math.min(d, o.range * 0.97)), r: 3.2, fill: '#fff', stroke: OUT_COLOR, 'stroke-width': 1.5 }));
+    }
     // A transparent column over the point catches the hover for the read-out.
-    const hit = el('rect', { x: X(i) - slot / 2, y: BOX.top, width: slot, height: ph, fill: 'transparent' });
-    const figures = pointFigures(data, o, i);
-    hit.addEventListener('mouseenter', () => readout.replaceChildren(figures));
-    hit.addEventListener('mouseleave', () => readout.replaceChildren());
-    g.append(hit);
+    g.append(el('rect', { x: X(i) - slot / 2, y: BOX.top, width: slot, height: ph, fill: 'transparent', 'data-j': j }));
     svg.append(g);
-    if (i % every === 0) svg.append(el('text', { x: X(i), y: BOX.top + ph + 16, 'text-anchor': 'middle', class: 'chart-tick', 'data-raw': 'true' }, id));
+    if (i % every === 0) svg.append(el('text', { x: X(i), y: BOX.top + ph + 16, 'text-anchor': 'middle', class: 'chart-tick', 'data-raw': 'true' }, p.ids[j]));
   }
+  readOut(svg, p, o, readout);
   frame(svg, o, Y);
   return svg;
-}
-
-/** What the decimated chart drew one by one, for its note. */
-interface Decimated {
-  svg: SVGElement;
-  /** Points per column, about. */
-  per: number;
-  marked: number;
-  /** Points out of the fit, over the tolerance or rejected, and how many of them are drawn. */
-  flagged: number;
-  flaggedShown: number;
 }
 
 const FLAG_COLOR = '#b00020';
@@ -174,15 +131,18 @@ const round1 = (v: number) => Math.round(v * 10) / 10;
 
 /**
  * The chart of many points: per pixel column the range of dx, dy and dz (from 0, as the bars
- * are) and the largest |d| of the points in the fit, and one by one the WORST largest |d| and
- * up to FLAGGED points out of the fit, over the tolerance or rejected, each with its hover
- * read-out; hovering elsewhere reads out the column. A few thousand SVG nodes at any n.
+ * are) and the largest |d| of the points in the fit, and one by one the worst points and the
+ * flagged ones (out of the fit, over the tolerance or rejected), each with its hover read-out;
+ * hovering elsewhere reads out the column. A few hundred SVG nodes at any n, from the plot the
+ * engine reduced.
  */
-function drawDecimated(t: T, data: ChartData, o: ChartOptions, readout: HTMLElement): Decimated {
-  const n = data.dx.length;
+function drawDecimated(t: T, plot: ChartPlot, o: ChartOptions, readout: HTMLElement): SVGElement {
+  const columns = plot.columns as NonNullable<ChartPlot['columns']>;
+  const n = plot.count;
+  const p = plot.points;
   const pw = W - BOX.left - BOX.right;
   const ph = H - BOX.top - BOX.bottom;
-  const cols = Math.floor(pw / 3);
+  const cols = CHART_COLUMNS;
   const colW = pw / cols;
   const X = (x: number) => BOX.left + ((x + 0.5) / n) * pw;
   const Y = (v: number) => BOX.top + ph / 2 - (v / o.range) * (ph / 2);
@@ -192,19 +152,8 @@ function drawDecimated(t: T, data: ChartData, o: ChartOptions, readout: HTMLElem
   const step = Math.max(1, niceStep(n / 6));
   for (let k = step; k <= n; k += step) svg.append(el('text', { x: X(k - 1), y: BOX.top + ph + 16, 'text-anchor': 'middle', class: 'chart-tick', 'data-raw': 'true' }, String(k)));
 
-  const ranges = [data.dx, data.dy, data.dz].map((a) => minMaxColumns(a, cols, data.flags, IN_FIT));
-  const d = new Float64Array(n);
-  // Bit 1: in the fit; bit 2: flagged (out of the fit, over the tolerance or rejected).
-  const mask = new Uint8Array(n);
-  let flagged = 0;
-  for (let i = 0; i < n; i++) {
-    d[i] = Math.sqrt(data.dx[i] * data.dx[i] + data.dy[i] * data.dy[i] + data.dz[i] * data.dz[i]);
-    const used = (data.flags[i] & IN_FIT) !== 0;
-    const flag = !used || (data.flags[i] & REJECTED) !== 0 || (o.tolerance > 0 && d[i] > o.tolerance);
-    mask[i] = (used ? 1 : 0) | (flag ? 2 : 0);
-    if (flag && Number.isFinite(d[i])) flagged++;
-  }
-  const dMax = minMaxColumns(d, cols, mask, 1).max;
+  const ranges = [columns.dx, columns.dy, columns.dz];
+  const dMax = columns.dMax;
   ranges.forEach((r, k) => {
     let path = '';
     const x = (c: number) => (BOX.left + c * colW + ((k + 0.5) * colW) / 3).toFixed(2);
@@ -233,79 +182,65 @@ function drawDecimated(t: T, data: ChartData, o: ChartOptions, readout: HTMLElem
   hit.addEventListener('mouseleave', () => readout.replaceChildren());
   svg.append(hit);
 
-  const worst = worstK(d, WORST, mask, 1);
-  const marks = worstK(d, FLAGGED, mask, 2);
-  // Drawn smallest |d| first, so that the worst lie on top.
-  const drawn = [...new Set([...worst, ...marks])].sort((p, q) => d[p] - d[q] || q - p);
-  for (const i of drawn) {
-    const used = (mask[i] & 1) !== 0;
-    const flag = (mask[i] & 2) !== 0;
+  // The marked points, smallest |d| first so that the worst lie on top.
+  for (let j = 0; j < p.index.length; j++) {
+    const i = p.index[j];
+    const used = (p.mask[j] & POINT_IN_FIT) !== 0;
+    const flag = (p.mask[j] & POINT_FLAGGED) !== 0;
     const cx = X(i);
-    const cy = Y(used ? d[i] : Math.min(d[i], o.range * 0.97));
+    const cy = Y(used ? p.d[j] : Math.min(p.d[j], o.range * 0.97));
     const g = el('g', { class: 'chart-point', 'data-index': i });
     g.append(used
       ? el('circle', { cx, cy, r: 3.2, fill: flag ? FLAG_COLOR : D_COLOR })
       : el('circle', { cx, cy, r: 3.2, fill: '#fff', stroke: OUT_COLOR, 'stroke-width': 1.5 }));
-    const target = el('circle', { cx, cy, r: 7, fill: 'transparent' });
-    const figures = pointFigures(data, o, i);
-    target.addEventListener('mouseenter', () => readout.replaceChildren(figures));
-    target.addEventListener('mouseleave', () => readout.replaceChildren());
-    g.append(target);
+    g.append(el('circle', { cx, cy, r: 7, fill: 'transparent', 'data-j': j }));
     svg.append(g);
   }
+  readOut(svg, p, o, readout);
   // The worst point in the fit by name.
-  if (worst.length) {
-    const i = worst[0];
-    svg.append(el('text', { x: Math.min(X(i) + 6, W - BOX.right - 2), y: Math.max(Y(d[i]) - 6, BOX.top + 10), 'text-anchor': X(i) > W - 120 ? 'end' : 'start', class: 'chart-tick chart-worst', 'data-raw': 'true' }, packedAt(data.ids, i)));
+  if (plot.worst >= 0) {
+    const j = plot.worst;
+    const x = X(p.index[j]);
+    svg.append(el('text', { x: Math.min(x + 6, W - BOX.right - 2), y: Math.max(Y(p.d[j]) - 6, BOX.top + 10), 'text-anchor': x > W - 120 ? 'end' : 'start', class: 'chart-tick chart-worst', 'data-raw': 'true' }, p.ids[j]));
   }
   frame(svg, o, Y);
-  return { svg, per: Math.round(n / cols), marked: drawn.length, flagged, flaggedShown: marks.length };
+  return svg;
 }
 
-/** The chart's content in words, for screen readers and as the canvas's text alternative. */
-function describe(t: T, data: ChartData, o: ChartOptions): string {
-  const worst = (arr: Float64Array) => {
-    let k = -1;
-    let m = -1;
-    for (let i = 0; i < arr.length; i++) {
-      const v = Math.abs(arr[i]);
-      if (v > m && v !== Infinity) [k, m] = [i, v];
-    }
-    return k < 0 ? '—' : `${fixed(arr[k], o.decimals)} ${o.unit} (${packedAt(data.ids, k)})`;
-  };
-  return t('chart.summary', { count: data.dx.length, x: worst(data.dx), y: worst(data.dy), z: worst(data.dz) });
+/** The chart's content in words, for screen readers and as the picture's text alternative. */
+function describe(t: T, plot: ChartPlot, o: ChartOptions): string {
+  const [x, y, z] = plot.extremes.map((e) => (e ? `${fixed(e.value, o.decimals)} ${o.unit} (${e.id})` : '—'));
+  return t('chart.summary', { count: plot.count, x, y, z });
 }
 
 /**
- * The per-axis chart of one set of residuals, drawn decimated above DECIMATE_ABOVE points.
- * `testId` names the figure for the tests (charts compared side by side have their own).
+ * The per-axis chart of one set of residuals from its plot (engine/plots.ts), drawn decimated
+ * above DECIMATE_ABOVE points. `testId` names the figure for the tests (charts compared side by
+ * side have their own).
  */
-export function errorChart(t: T, data: ChartData, o: ChartOptions, testId = 'chart'): HTMLElement {
-  const n = data.dx.length;
+export function errorChart(t: T, plot: ChartPlot, o: ChartOptions, testId = 'chart'): HTMLElement {
+  const n = plot.count;
   const readout = h('p', { class: 'chart-readout no-print', attrs: { 'aria-hidden': 'true' } });
   const picture = h('div', { class: 'chart-picture', attrs: { 'aria-hidden': 'true' } });
-  const many = n > DECIMATE_ABOVE;
-  const dec = many ? drawDecimated(t, data, o, readout) : null;
-  picture.append(dec ? dec.svg : draw(t, data, o, readout));
-  let out = false;
-  for (let i = 0; i < n && !out; i++) out = !(data.flags[i] & IN_FIT);
+  const many = plot.columns !== null;
+  picture.append(many ? drawDecimated(t, plot, o, readout) : draw(t, plot, o, readout));
   const key = h('ul', { class: 'chart-key', attrs: { 'aria-hidden': 'true' } },
     (['residuals.dx', 'residuals.dy', 'residuals.dz'] as const).map((k, i) => h('li', {}, h('span', { class: `swatch swatch-${i}` }), t(k))),
-    dec ? h('li', {}, h('span', { class: 'swatch swatch-dmax' }), t('chart.dMax')) : null,
+    many ? h('li', {}, h('span', { class: 'swatch swatch-dmax' }), t('chart.dMax')) : null,
     h('li', {}, h('span', { class: 'swatch swatch-d' }), t('residuals.d')),
-    dec && dec.flagged > 0 ? h('li', {}, h('span', { class: 'swatch swatch-flag' }), t('chart.flagged')) : null,
-    out ? h('li', {}, h('span', { class: 'swatch swatch-out' }), t('chart.outOfFit')) : null,
+    many && plot.flagged > 0 ? h('li', {}, h('span', { class: 'swatch swatch-flag' }), t('chart.flagged')) : null,
+    plot.outOfFit ? h('li', {}, h('span', { class: 'swatch swatch-out' }), t('chart.outOfFit')) : null,
     o.tolerance > 0 ? h('li', {}, h('span', { class: 'swatch tolerance-line' }), t('chart.tolerance', { value: `${fixed(o.tolerance, o.decimals)} ${o.unit}` })) : null,
   );
-  return h('figure', { class: 'chart', attrs: { 'data-testid': testId, 'data-decimated': many ? 'true' : undefined, role: 'img', 'aria-label': describe(t, data, o) } },
+  return h('figure', { class: 'chart', attrs: { 'data-testid': testId, 'data-decimated': many ? 'true' : undefined, role: 'img', 'aria-label': describe(t, plot, o) } },
     h('div', { class: 'chart-title' }, o.title),
     picture,
     readout,
     key,
-    dec
+    many
       ? h('p', { class: 'hint chart-note', attrs: { 'data-testid': `${testId}-note` } },
-          t('chart.decimated', { count: n, per: dec.per, marked: dec.marked }),
-          dec.flaggedShown < dec.flagged ? ` ${t('chart.capped', { flagged: dec.flagged, shown: dec.flaggedShown })}` : null,
+          t('chart.decimated', { count: n, per: Math.round(n / CHART_COLUMNS), marked: plot.points.index.length }),
+          plot.flaggedShown < plot.flagged ? ` ${t('chart.capped', { flagged: plot.flagged, shown: plot.flaggedShown })}` : null,
         )
       : null,
   );

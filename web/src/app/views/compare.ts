@@ -9,10 +9,19 @@ import type { ExternalResult } from '../../state/state';
 import { append, data, h, nextId } from '../dom';
 import { errorText } from '../messages';
 import { group, type Ctx, type Section } from '../view';
-import { chartRange, errorChart, type ChartData } from './chart';
+import { errorChart } from './chart';
 
 export function methodLabel(t: T, m: MethodResult): HTMLElement {
   return m.kind === 'external' ? data(m.name, 'user') : h('span', {}, t(`method.${m.kind}`));
+}
+
+/** IDs named in a note on the points an external result lacks; the rest are counted. */
+const MISSING_NAMED = 20;
+
+function missingNote(t: T, m: MethodResult): string {
+  const ids = m.missing.slice(0, MISSING_NAMED).join(', ');
+  const more = m.missing.length - MISSING_NAMED;
+  return more > 0 ? t('compare.missingMore', { name: m.name, ids, more }) : t('compare.missing', { name: m.name, ids });
 }
 
 function editors(c: Ctx): HTMLElement {
@@ -78,23 +87,16 @@ function output(c: Ctx): HTMLElement {
     ...unread,
     ...cmp.methods.flatMap((m) => [
       m.error ? h('li', { class: 'error' }, t('compare.failed', { name: m.name || t(`method.${m.kind as 'similarity'}`), message: errorText(t, m.error) })) : null,
-      m.missing.length ? h('li', {}, t('compare.missing', { name: m.name, ids: m.missing.join(', ') })) : null,
+      m.missing.length ? h('li', {}, missingNote(t, m)) : null,
     ]).filter((x): x is HTMLLIElement => x !== null),
   ];
-  // Per method its residuals as columns in the residual unit; IDs and the in-fit flags are the
-  // fit's (its points over the tolerance are judged per chart, from the method's own |d|).
-  const { ids, flags } = fit.residuals;
-  const sets: ChartData[] = cmp.methods.map((m) => {
-    const n = ids.ends.length;
-    const col = (k: number) => {
-      const out = new Float64Array(n);
-      for (let i = 0; i < n; i++) out[i] = m.residuals[3 * i + k] * factor;
-      return out;
-    };
-    return { ids, dx: col(0), dy: col(1), dz: col(2), flags };
-  });
-  const range = chartRange(sets, result.tolerance);
-  const charts = cmp.methods.map((m, i) => errorChart(t, sets[i], { title: methodLabel(t, m), unit, tolerance: result.tolerance, decimals: dec, range }, `compare-chart-${i}`));
+  // One chart per method on one scale, from the plots the engine made with the comparison
+  // (each method's residuals with the fit's IDs and flags, its points over the tolerance judged
+  // from its own |d|).
+  const plots = result.plots?.compare;
+  const charts = plots && plots.charts.length === cmp.methods.length
+    ? cmp.methods.map((m, i) => errorChart(t, plots.charts[i], { title: methodLabel(t, m), unit, tolerance: result.tolerance, decimals: dec, range: plots.range }, `compare-chart-${i}`))
+    : [];
   append(el, [
     h('div', { class: 'scroll' }, h('table', { attrs: { 'data-testid': 'compare-table' } }, h('caption', {}, t('compare.caption', { unit })), h('thead', {}, head), h('tbody', {}, rows))),
     notes.length ? h('ul', { class: 'notes', attrs: { 'data-testid': 'compare-notes' } }, notes) : null,
@@ -109,6 +111,6 @@ export const comparison: Section = group(
   (c) => h('section', { class: 'comparison', attrs: { 'aria-labelledby': 'compare-title' } }, h('h2', { id: 'compare-title' }, c.t('compare.title'))),
   [
     { deps: (c) => [c.lang, c.revision], render: editors },
-    { deps: (c) => [c.lang, c.result.comparison, c.result.fit, c.state.decimals, c.result.tolerance, c.state.externals.map((e) => e.name).join('\u0000'), ...c.result.externals], render: output },
+    { deps: (c) => [c.lang, c.result.comparison, c.result.fit, c.result.plots?.compare, c.state.decimals, c.result.tolerance, c.state.externals.map((e) => e.name).join('\u0000'), ...c.result.externals], render: output },
   ],
 );

@@ -3,12 +3,14 @@
 // back in, with the reason beside it.
 //
 // Every row is reachable by scrolling, and only the rows in view (and a few either side) are in
-// the DOM: the rows have one fixed height, a @tanstack/virtual-core Virtualizer says which are in
-// view, and two spacer rows stand in for the others. The columns are the engine's typed arrays and
-// the order comes sorted from the engine, so a redraw costs the same at 10⁶ points as at 9. The
-// heading stays in view (sticky). Printing shows, in place of the window, a plain table of the
-// first PRINT_ROWS rows in the table's order, built only when the page is printed.
-import { Virtualizer, elementScroll, observeElementOffset, observeElementRect } from '@tanstack/virtual-core';
+// the DOM: the rows have one fixed height, views/window.ts says which are in view (scaling the
+// scroll range past 10 M px, so 10⁶ rows stay reachable in every browser), and two spacer rows
+// stand in for the others. The columns are the engine's typed arrays and the order comes sorted
+// from the engine, so a redraw costs the same at 10⁶ points as at 9. A refit (a point unticked)
+// does not rebuild the table: the rows in view are filled in place, so the scroll position and
+// the focused checkbox stay, and nothing is measured. The heading stays in view (sticky).
+// Printing shows, in place of the window, a plain table of the first PRINT_ROWS rows in the
+// table's order, built only when the page is printed.
 import { IN_FIT, OVER_TOLERANCE, REJECTED, emptyResiduals, sortOrder, type Residuals } from '../../engine/residuals';
 import { fixed, signed } from '../../lib/format';
 import { packedAt, type PackedStrings } from '../../lib/packed';
@@ -16,34 +18,50 @@ import type { Pairing } from '../../lib/pairing';
 import { unitSlug } from '../../lib/units';
 import type { MessageKey } from '../../i18n/i18n';
 import { SORT_COLUMNS, type SortColumn } from '../../state/state';
-import { append, data, h } from '../dom';
+import { data, h } from '../dom';
 import { errorText } from '../messages';
-import type { Actions, Ctx, Section } from '../view';
+import { group, type Actions, type Ctx, type Section } from '../view';
+import { sliceAt, type Rows } from './window';
 
 const COLUMNS = SORT_COLUMNS.map((column) => ({ column, key: `residuals.${column}` as const satisfies MessageKey }));
 
-/** Height of a body row in px; styles.css (.residual-scroll tbody) gives the rows this height,
- * and the table measures the first row once mounted in case the page's fonts differ. */
+/** Height of a body row in px; styles.css (.residual-scroll tbody) gives the rows this height. */
 export const ROW_HEIGHT = 28;
 /** Rows drawn beyond each edge of the view. */
 const OVERSCAN = 5;
 /** The scroll box's height before it is measured (its max-height in styles.css, 30rem at 16 px). */
 const VIEW_HEIGHT = 480;
-/** Up to this many rows the table is drawn whole, without the virtualizer. */
+/** Up to this many rows the table is drawn whole, without the window. */
 const WHOLE_ROWS = 60;
 /** Rows printed, in the table's order; the CSV export holds every point. */
 export const PRINT_ROWS = 2000;
 
-/** What one calculator's table keeps between redraws: a redraw (a point unticked) builds the
- * section anew, and the scroll position must survive it. */
+/** The rows' data: the columns, their order, and the context to draw them in. */
+interface Data {
+  c: Ctx;
+  r: Residuals;
+  order: Uint32Array;
+}
+
+/** The table on screen: its rows in view, kept current in place. */
+interface Live {
+  /** Draws the rows for new data (a refit, decimals): in place, at the same scroll position. */
+  update(d: Data): void;
+  /** Builds (or drops) the print table. */
+  print(on: boolean): void;
+  /** Stops listening to the scroll box. */
+  destroy(): void;
+}
+
+/** What one calculator's table keeps between redraws. */
 interface Memory {
   /** The table the offset belongs to: count and sort; another table starts at the top. */
   key: string;
   offset: number;
-  /** Unsubscribes the current virtualizer. */
-  cleanup: (() => void) | null;
-  /** Builds (or drops) the print table of the section now shown. */
-  print: ((on: boolean) => void) | null;
+  /** The scroll box's inner height and its heading's, as last measured (while scrolling). */
+  view: number;
+  head: number;
+  live: Live | null;
 }
 
 const memories = new WeakMap<Actions, Memory>();
@@ -51,13 +69,13 @@ const memories = new WeakMap<Actions, Memory>();
 function memoryOf(act: Actions): Memory {
   let m = memories.get(act);
   if (!m) {
-    const memory: Memory = { key: '', offset: 0, cleanup: null, print: null };
+    const memory: Memory = { key: '', offset: 0, view: VIEW_HEIGHT, head: 0, live: null };
     m = memory;
     memories.set(act, m);
-    // Once per calculator; they call whichever section is shown.
-    window.addEventListener('beforeprint', () => memory.print?.(true));
-    window.addEventListener('afterprint', () => memory.print?.(false));
-    window.matchMedia?.('print').addEventListener?.('change', (e) => memory.print?.(e.matches));
+    // Once per calculator; they call whichever table is shown.
+    window.addEventListener('beforeprint', () => memory.live?.print(true));
+    window.addEventListener('afterprint', () => memory.live?.print(false));
+    window.matchMedia?.('print').addEventListener?.('change', (e) => memory.live?.print(e.matches));
   }
   return m;
 }
@@ -103,38 +121,65 @@ function idWidth(ids: PackedStrings): number {
   return w;
 }
 
-/** One body row: point `i` of `r`, shown at position `p` of the order. */
-function rowOf(c: Ctx, r: Residuals, i: number, p: number, print: boolean): HTMLTableRowElement {
-  const { t, act } = c;
+/** A body row's cells: number, ID, dx, dy, dz, |d|, leave-one-out, |w|, test, MDB, in fit. */
+const CELLS = COLUMNS.length + 1;
+
+/** An empty body row with its cells (the checkbox made once, so that focus survives refits). */
+function newRow(c: Ctx, print: boolean): HTMLTableRowElement {
+  const cells: HTMLElement[] = [];
+  for (let k = 0; k < CELLS; k++) cells.push(k === 1 ? h('th', { attrs: { scope: 'row' } }) : h('td', {}));
+  const tr = h('tr', { attrs: { 'data-testid': print ? 'residual-print-row' : 'residual-row' } }, cells);
+  if (!print) {
+    const box = h('input', {
+      attrs: { type: 'checkbox', 'data-testid': 'in-fit' },
+      on: { change: (e) => c.act.toggle(tr.dataset.id ?? '', (e.target as HTMLInputElement).checked) },
+    });
+    cells[CELLS - 1].append(box);
+  }
+  return tr;
+}
+
+/** Fills `tr` with point `i` of `r`, shown at position `p` of the order. */
+function fillRow(tr: HTMLTableRowElement, c: Ctx, r: Residuals, i: number, p: number): void {
+  const { t } = c;
   const dec = c.state.decimals;
   const id = packedAt(r.ids, i);
   const f = r.flags[i];
   const used = (f & IN_FIT) !== 0;
   const over = (f & OVER_TOLERANCE) !== 0;
   const rejected = (f & REJECTED) !== 0;
-  return h('tr', {
-    class: [used ? '' : 'excluded', over || rejected ? 'over' : ''].filter(Boolean).join(' '),
-    attrs: { 'data-testid': print ? 'residual-print-row' : 'residual-row', 'data-id': id, 'aria-rowindex': p + 2 },
-  },
-    h('td', {}, data(String(i + 1))),
-    h('th', { attrs: { scope: 'row' } }, data(id, 'id')),
-    [r.dx[i], r.dy[i], r.dz[i]].map((v) => h('td', {}, data(signed(v, dec)))),
-    h('td', {}, data(fixed(r.d[i], dec)), over ? h('span', { class: 'flag' }, t('residuals.overTolerance')) : null),
-    h('td', {}, data(fixed(r.loo[i], dec))),
-    h('td', {}, data(fixed(r.w[i], dec + 1))),
-    h('td', { class: rejected ? 'rejected' : '' }, data(fixed(r.test[i], 2)), rejected ? h('span', { class: 'flag' }, t('residuals.rejected')) : null),
-    h('td', {}, data(fixed(r.mdb[i], dec))),
-    h('td', {},
-      print
-        ? null
-        : h('input', {
-            attrs: { type: 'checkbox', 'aria-label': t('residuals.inFitLabel', { id }), 'data-testid': 'in-fit', 'data-focus': `in-fit:${id}` },
-            props: { checked: used },
-            on: { change: (e) => act.toggle(id, (e.target as HTMLInputElement).checked) },
-          }),
-      used ? null : h('span', { class: 'flag' }, t('residuals.excludedMark')),
-    ),
-  );
+  tr.className = used ? (over || rejected ? 'over' : '') : over || rejected ? 'excluded over' : 'excluded';
+  tr.dataset.id = id;
+  tr.setAttribute('aria-rowindex', String(p + 2));
+  const cells = tr.children;
+  cells[0].replaceChildren(data(String(i + 1)));
+  cells[1].replaceChildren(data(id, 'id'));
+  cells[2].replaceChildren(data(signed(r.dx[i], dec)));
+  cells[3].replaceChildren(data(signed(r.dy[i], dec)));
+  cells[4].replaceChildren(data(signed(r.dz[i], dec)));
+  cells[5].replaceChildren(data(fixed(r.d[i], dec)), over ? h('span', { class: 'flag' }, t('residuals.overTolerance')) : '');
+  cells[6].replaceChildren(data(fixed(r.loo[i], dec)));
+  cells[7].replaceChildren(data(fixed(r.w[i], dec + 1)));
+  cells[8].className = rejected ? 'rejected' : '';
+  cells[8].replaceChildren(data(fixed(r.test[i], 2)), rejected ? h('span', { class: 'flag' }, t('residuals.rejected')) : '');
+  cells[9].replaceChildren(data(fixed(r.mdb[i], dec)));
+  const last = cells[CELLS - 1];
+  const box = last.querySelector('input');
+  if (box) {
+    box.checked = used;
+    box.setAttribute('aria-label', t('residuals.inFitLabel', { id }));
+    box.dataset.focus = `in-fit:${id}`;
+  }
+  const mark = last.querySelector('.flag');
+  if (used) mark?.remove();
+  else if (!mark) last.append(h('span', { class: 'flag' }, t('residuals.excludedMark')));
+}
+
+/** One body row, filled. */
+function rowOf(c: Ctx, r: Residuals, i: number, p: number, print: boolean): HTMLTableRowElement {
+  const tr = newRow(c, print);
+  fillRow(tr, c, r, i, p);
+  return tr;
 }
 
 /** A spacer row standing in for the rows above or below the window. */
@@ -160,21 +205,27 @@ function printTable(c: Ctx, r: Residuals, order: Uint32Array): HTMLElement {
   );
 }
 
-function render(c: Ctx): HTMLElement {
-  const { t, act, state, result } = c;
-  const section = h('section', { class: 'residuals', attrs: { 'aria-labelledby': 'residuals-title' } }, h('h2', { id: 'residuals-title' }, t('residuals.title')));
-  const memory = memoryOf(act);
-  memory.cleanup?.();
-  memory.cleanup = null;
-  memory.print = null;
-  if (!result.pairing?.ok) return section;
+/** The rows' data in the context: the fit's columns, or without a fit every point unticked
+ * as the state says; null without pairs. */
+function dataOf(c: Ctx): Data | null {
+  const { state, result } = c;
+  if (!result.pairing?.ok) return null;
   const fit = result.fit;
-  // Without a fit the rows still list every point, so that points can be ticked back in.
   const r = fit?.ok ? fit.value.residuals : withoutFit(result.pairing.value, state.excluded);
-  const { column, descending } = state.sort;
-  const order = orderOf(r, result.order, column, descending);
-  const n = r.count;
+  return { c, r, order: orderOf(r, result.order, state.sort.column, state.sort.descending) };
+}
 
+/** The scroll box with the table's heading and the rows in view; the table's structure (count,
+ * sort, units, language) is drawn here, the rows by Live.update. */
+function table(c: Ctx): Node {
+  const { t, act, state } = c;
+  const memory = memoryOf(act);
+  memory.live?.destroy();
+  memory.live = null;
+  const d = dataOf(c);
+  if (!d) return document.createComment('residual table');
+  const { column, descending } = state.sort;
+  const n = d.r.count;
   const head = h('tr', { attrs: { 'aria-rowindex': 1 } },
     COLUMNS.map((col) =>
       h('th', { attrs: { scope: 'col', 'aria-sort': col.column === column ? (descending ? 'descending' : 'ascending') : 'none' } },
@@ -187,122 +238,144 @@ function render(c: Ctx): HTMLElement {
     ),
     h('th', { attrs: { scope: 'col' } }, t('residuals.inFit')),
   );
-  (head.children[1] as HTMLElement).style.minWidth = `${idWidth(r.ids) + 1}ch`;
+  (head.children[1] as HTMLElement).style.minWidth = `${idWidth(d.r.ids) + 1}ch`;
   const body = h('tbody', {});
-  const table = h('table', { attrs: { 'data-testid': 'residual-table', 'aria-rowcount': n + 1 } },
+  const tableEl = h('table', { attrs: { 'data-testid': 'residual-table', 'aria-rowcount': n + 1 } },
     h('caption', {}, t('residuals.caption', { unit: t(`units.${unitSlug(state.residualUnit)}`) })),
     h('thead', {}, head),
     body,
   );
-  const scroller = h('div', { class: 'scroll residual-scroll', attrs: { 'data-testid': 'residual-scroll', tabindex: 0, 'data-focus': 'residual-scroll' } }, table);
-  const key = `${n}:${r.ids.text.length}:${column}:${descending}`;
+  const scroller = h('div', { class: 'scroll residual-scroll', attrs: { 'data-testid': 'residual-scroll', tabindex: 0, 'data-focus': 'residual-scroll' } }, tableEl);
+  const key = `${n}:${d.r.ids.text.length}:${column}:${descending}`;
   if (memory.key !== key) [memory.key, memory.offset] = [key, 0];
-
-  if (n <= WHOLE_ROWS) {
-    for (let p = 0; p < n; p++) body.append(rowOf(c, r, order[p], p, false));
-  } else {
-    mountWindow(c, memory, scroller, body, r, order);
-    // The print table is built only for printing, so that a redraw on screen stays cheap.
-    let printed: HTMLElement | null = null;
-    memory.print = (on) => {
-      printed?.remove();
-      printed = on && section.isConnected ? printTable(c, r, order) : null;
-      section.classList.toggle('printing', printed !== null);
-      if (printed) scroller.after(printed);
-    };
-    if (window.matchMedia?.('print').matches) queueMicrotask(() => memory.print?.(true));
-  }
-
-  append(section, [
-    fit && !fit.ok ? h('p', { class: 'error', attrs: { 'data-testid': 'residuals-error' } }, errorText(t, fit.error)) : null,
-    scroller,
-    fit?.ok
-      ? h('div', { class: 'row no-print' },
-          h('button', { attrs: { type: 'button', 'data-testid': 'export-csv', 'data-focus': 'export-csv' }, on: { click: () => act.download('residuals') } }, t('residuals.exportCsv')),
-          h('button', { attrs: { type: 'button', 'data-testid': 'export-json', 'data-focus': 'export-json' }, on: { click: () => act.download('result') } }, t('residuals.exportJson')),
-        )
-      : null,
-  ]);
-  return section;
+  memory.live = mountWindow(memory, scroller, body, d);
+  return scroller;
 }
 
 /**
- * Draws the rows in view into `body` now (at the remembered offset, so that a redraw finds the
- * focused checkbox again), and keeps them current as the box scrolls once it is in the page.
- * Rows that stay in view are kept, not rebuilt, so focus inside them survives scrolling.
+ * Keeps the rows in view in `body`, drawn from the latest data: on scroll, and in place on
+ * update. Rows are kept per point, so that a row that stays in view keeps its elements (and
+ * focus) across scrolling and refits.
  */
-function mountWindow(c: Ctx, memory: Memory, scroller: HTMLElement, body: HTMLElement, r: Residuals, order: Uint32Array): void {
+function mountWindow(memory: Memory, scroller: HTMLElement, body: HTMLElement, first: Data): Live {
+  let d = first;
+  const whole = d.r.count <= WHOLE_ROWS;
   const top = spacer();
   const bottom = spacer();
   body.append(top, bottom);
+  /** Drawn rows by point index. */
   const shown = new Map<number, HTMLTableRowElement>();
-  let rowHeight = ROW_HEIGHT;
-  const paint = (v: Virtualizer<HTMLElement, HTMLTableRowElement>) => {
-    const items = v.getVirtualItems();
-    const first = items.length ? items[0].index : 0;
-    const last = items.length ? items[items.length - 1].index : -1;
-    for (const [p, tr] of shown) {
-      if (p < first || p > last) {
+  const rows = (): Rows => ({ count: d.r.count, rowHeight: ROW_HEIGHT, view: Math.max(ROW_HEIGHT, memory.view - memory.head) });
+  /** The scroll position the rows are drawn for: the remembered one until the box is in the
+   * page and scrolled (reading it before would cost a layout). */
+  let scrollTop = memory.offset;
+  const paint = (refill: boolean) => {
+    const n = d.r.count;
+    const slice = whole ? { first: 0, last: n - 1, before: 0, after: 0 } : sliceAt(scrollTop, rows(), OVERSCAN);
+    const want = new Set<number>();
+    for (let p = slice.first; p <= slice.last; p++) want.add(d.order[p]);
+    const active = (scroller.getRootNode() as Document | ShadowRoot).activeElement;
+    const focused = active && body.contains(active) ? (active as HTMLElement) : null;
+    for (const [i, tr] of shown) {
+      if (!want.has(i)) {
         tr.remove();
-        shown.delete(p);
+        shown.delete(i);
       }
     }
-    // From the last row up, each missing row goes in before the one below it.
-    let below: Node = bottom;
-    for (let p = last; p >= first; p--) {
-      let tr = shown.get(p);
+    // Top to bottom, each row goes right after the one above it (moved only if it is not there).
+    let above: Node = top;
+    for (let p = slice.first; p <= slice.last; p++) {
+      const i = d.order[p];
+      let tr = shown.get(i);
       if (!tr) {
-        tr = rowOf(c, r, order[p], p, false);
-        body.insertBefore(tr, below);
-        shown.set(p, tr);
-      }
-      below = tr;
+        tr = rowOf(d.c, d.r, i, p, false);
+        shown.set(i, tr);
+      } else if (refill) fillRow(tr, d.c, d.r, i, p);
+      if (above.nextSibling !== tr) body.insertBefore(tr, above.nextSibling);
+      above = tr;
     }
-    const margin = v.options.scrollMargin;
-    const total = v.getTotalSize();
-    top.style.height = `${items.length ? items[0].start - margin : 0}px`;
-    bottom.style.height = `${items.length ? Math.max(0, total - (items[items.length - 1].end - margin)) : total}px`;
+    top.style.height = `${slice.before}px`;
+    bottom.style.height = `${slice.after}px`;
+    // A focused checkbox whose row moved (a new sort order) is focused again.
+    if (focused && focused.isConnected && focused !== (scroller.getRootNode() as Document | ShadowRoot).activeElement) focused.focus({ preventScroll: true });
   };
-  const v = new Virtualizer<HTMLElement, HTMLTableRowElement>({
-    count: r.count,
-    getScrollElement: () => (scroller.isConnected ? scroller : null),
-    estimateSize: () => rowHeight,
-    overscan: OVERSCAN,
-    initialRect: { width: 0, height: VIEW_HEIGHT },
-    initialOffset: memory.offset,
-    scrollMargin: 0,
-    observeElementRect,
-    observeElementOffset,
-    scrollToFn: elementScroll,
-    onChange: (instance) => {
-      if (!scroller.isConnected) return;
-      memory.offset = scroller.scrollTop;
-      paint(instance);
+  paint(false);
+  const onScroll = () => {
+    // Inside a scroll event the layout is current: measuring here costs nothing extra.
+    scrollTop = scroller.scrollTop;
+    memory.offset = scrollTop;
+    memory.view = scroller.clientHeight || memory.view;
+    memory.head = (body.previousElementSibling as HTMLElement | null)?.offsetHeight ?? memory.head;
+    paint(false);
+  };
+  if (!whole) scroller.addEventListener('scroll', onScroll, { passive: true });
+  // Back to the remembered offset once the box is in the page (Sections inserts it after
+  // render returns): only after a rebuild of the table (a sort, a language), never on a refit.
+  if (!whole && memory.offset > 0) {
+    requestAnimationFrame(() => {
+      if (scroller.isConnected && scroller.scrollTop !== memory.offset) scroller.scrollTop = memory.offset;
+    });
+  }
+  // The print table is built only for printing, so that a redraw on screen stays cheap.
+  let printed: HTMLElement | null = null;
+  const live: Live = {
+    update(next) {
+      d = next;
+      paint(true);
     },
-  });
-  paint(v);
-  let live = true;
-  memory.cleanup = () => {
-    live = false;
-    unmount?.();
+    print(on) {
+      printed?.remove();
+      const section = scroller.parentElement;
+      printed = on && !whole && section && scroller.isConnected ? printTable(d.c, d.r, d.order) : null;
+      section?.classList.toggle('printing', printed !== null);
+      if (printed) scroller.after(printed);
+    },
+    destroy() {
+      scroller.removeEventListener('scroll', onScroll);
+      printed?.remove();
+    },
   };
-  let unmount: (() => void) | null = null;
-  // Once the section is in the page (Sections inserts it after render returns): measure the
-  // heading and a row, attach to the box, and go back to the remembered offset.
-  queueMicrotask(() => {
-    if (!live || !scroller.isConnected) return;
-    const sample = body.querySelector<HTMLElement>('tr[data-testid="residual-row"]');
-    if (sample && sample.offsetHeight > 0) rowHeight = sample.offsetHeight;
-    const margin = body.getBoundingClientRect().top - scroller.getBoundingClientRect().top + scroller.scrollTop;
-    v.setOptions({ ...v.options, scrollMargin: Math.max(0, Math.round(margin)) });
-    v.measure();
-    unmount = v._didMount();
-    v._willUpdate();
-    paint(v);
-  });
+  if (!whole && window.matchMedia?.('print').matches) queueMicrotask(() => live.print(true));
+  return live;
 }
 
-export const residuals: Section = {
-  deps: (c) => [c.lang, c.result.pairing, c.result.fit, c.result.order, c.state.sort, c.state.decimals, c.state.excluded, c.state.residualUnit],
-  render,
-};
+/** The rows in view, refilled from the context's data; no DOM of its own (a marker). */
+function rows(c: Ctx): Node {
+  const d = dataOf(c);
+  const live = memoryOf(c.act).live;
+  if (d && live) live.update(d);
+  return document.createComment('residual rows');
+}
+
+function errorLine(c: Ctx): Node {
+  const fit = c.result.fit;
+  return c.result.pairing?.ok && fit && !fit.ok
+    ? h('p', { class: 'error', attrs: { 'data-testid': 'residuals-error' } }, errorText(c.t, fit.error))
+    : document.createComment('residuals error');
+}
+
+function exports(c: Ctx): Node {
+  const { t, act } = c;
+  return c.result.pairing?.ok && c.result.fit?.ok
+    ? h('div', { class: 'row no-print' },
+        h('button', { attrs: { type: 'button', 'data-testid': 'export-csv', 'data-focus': 'export-csv' }, on: { click: () => act.download('residuals') } }, t('residuals.exportCsv')),
+        h('button', { attrs: { type: 'button', 'data-testid': 'export-json', 'data-focus': 'export-json' }, on: { click: () => act.download('result') } }, t('residuals.exportJson')),
+      )
+    : document.createComment('residual exports');
+}
+
+/**
+ * The section and its parts, each redrawn on its own: the table's structure when the pairing,
+ * the sort, the unit or the language change; the rows in view in place when the fit, the order
+ * or the decimals do (a refit); the error line and the export buttons with the fit.
+ */
+export const residuals: Section = group(
+  (c) => [c.lang],
+  (c) => h('section', { class: 'residuals', attrs: { 'aria-labelledby': 'residuals-title' } }, h('h2', { id: 'residuals-title' }, c.t('residuals.title'))),
+  [
+    { deps: (c) => [c.lang, c.result.pairing, c.result.fit?.ok ? null : c.result.fit], render: errorLine },
+    { deps: (c) => [c.lang, c.result.pairing, c.state.sort, c.state.residualUnit], render: table },
+    { deps: (c) => [c.result.pairing, c.result.fit, c.result.order, c.state.sort, c.state.decimals, c.state.residualUnit, c.result.fit?.ok ? null : c.state.excluded], render: rows },
+    { deps: (c) => [c.lang, c.result.pairing, c.result.fit?.ok], render: exports },
+  ],
+);

@@ -6,22 +6,15 @@
 // out of the fit, and an even sample of the rest in list order; every point still sizes the plot
 // and the plot says how many arrows of how many it shows. The A coordinates are the fit report's
 // B′ − (B′ − A): the parsed lists need not be at hand (they stay in the worker).
-import { IN_FIT } from '../../engine/residuals';
-import { packedAt, type PackedStrings } from '../../lib/packed';
+import { ALL_ARROWS, OUT_ARROWS, WORST_ARROWS, niceStep, type VectorPlot } from '../../engine/plots';
 import { append, h, nextId } from '../dom';
 import type { Ctx, Section } from '../view';
-import { drawnPoints, worstK } from '../../engine/decimate';
 
-/** Up to this many points every arrow is drawn. */
-export const ALL_ARROWS = 600;
+export { ALL_ARROWS, niceStep };
+
 /** Up to this many points each arrow is an element of its own (a line with a marker); above,
  * the arrows of a kind are one path, so that a redraw costs a handful of nodes. */
 const SEPARATE_ARROWS = 200;
-/** Arrows drawn above ALL_ARROWS: the WORST_ARROWS largest |d| in the fit, up to OUT_ARROWS out
- * of the fit, and the sample of the rest. */
-const ARROW_BUDGET = 600;
-const WORST_ARROWS = 50;
-const OUT_ARROWS = 50;
 
 const SVG = 'http://www.w3.org/2000/svg';
 const W = 420;
@@ -35,103 +28,6 @@ function el(tag: string, attrs: Record<string, string | number>, text?: string):
   return e;
 }
 
-/** 1, 2 or 5 times a power of ten, the nearest to x on a log scale. */
-export function niceStep(x: number): number {
-  if (!(x > 0) || !Number.isFinite(x)) return 1;
-  const p = 10 ** Math.floor(Math.log10(x));
-  const steps = [1, 2, 5, 10].map((m) => m * p);
-  return steps.reduce((best, s) => (Math.abs(Math.log(s / x)) < Math.abs(Math.log(best / x)) ? s : best));
-}
-
-export interface VectorData {
-  ids: PackedStrings;
-  /** B′ (B transformed into A) and the residuals B′ − A, x, y, z per point, in the input unit;
-   * A is their difference. */
-  transformed: Float64Array;
-  residuals: Float64Array;
-  /** IN_FIT per point (engine/residuals). */
-  flags: Uint8Array;
-  worst: number;
-}
-
-const count = (d: VectorData) => d.residuals.length / 3;
-const used = (d: VectorData, i: number) => (d.flags[i] & IN_FIT) !== 0;
-/** Coordinate k of point i in A. */
-const at = (d: VectorData, i: number, k: number) => d.transformed[3 * i + k] - d.residuals[3 * i + k];
-
-/** The exaggeration that makes the largest residual about a fifth of the points' extent. */
-export function exaggeration(d: VectorData): number {
-  const n = count(d);
-  const { transformed: b, residuals: e } = d;
-  let extent = 0;
-  let largest = 0;
-  for (let k = 0; k < 3; k++) {
-    let lo = Infinity;
-    let hi = -Infinity;
-    for (let i = k; i < 3 * n; i += 3) {
-      const v = b[i] - e[i];
-      if (v < lo) lo = v;
-      if (v > hi) hi = v;
-    }
-    extent = Math.max(extent, hi - lo);
-  }
-  for (let i = 0; i < n; i++) {
-    if (!(d.flags[i] & IN_FIT)) continue;
-    const x = e[3 * i];
-    const y = e[3 * i + 1];
-    const z = e[3 * i + 2];
-    const len = Math.sqrt(x * x + y * y + z * z);
-    if (len > largest) largest = len;
-  }
-  return largest > 0 && extent > 0 ? niceStep((0.2 * extent) / largest) : 1;
-}
-
-/** Per axis the lowest and highest of the points in A and of the arrow tips of the points in
- * the fit (exaggerated by k): what a panel must hold. [lo x, hi x, lo y, hi y, lo z, hi z]. */
-function bounds(d: VectorData, k: number): Float64Array {
-  const n = count(d);
-  const { transformed: b, residuals: e, flags } = d;
-  const out = new Float64Array([Infinity, -Infinity, Infinity, -Infinity, Infinity, -Infinity]);
-  for (let a = 0; a < 3; a++) {
-    let lo = Infinity;
-    let hi = -Infinity;
-    for (let i = 0; i < n; i++) {
-      const j = 3 * i + a;
-      const v = b[j] - e[j];
-      if (v < lo) lo = v;
-      if (v > hi) hi = v;
-      if (flags[i] & IN_FIT) {
-        const tip = v + k * e[j];
-        if (tip < lo) lo = tip;
-        if (tip > hi) hi = tip;
-      }
-    }
-    out[2 * a] = lo;
-    out[2 * a + 1] = hi;
-  }
-  return out;
-}
-
-/** The points whose arrows are drawn, ascending: all of them up to ALL_ARROWS, else the worst,
- * those out of the fit and an even sample (deterministic). */
-export function arrowsDrawn(d: VectorData): Uint32Array {
-  const n = count(d);
-  if (n <= ALL_ARROWS) return Uint32Array.from({ length: n }, (_, i) => i);
-  const len = new Float64Array(n);
-  const out = new Uint8Array(n);
-  const e = d.residuals;
-  for (let i = 0; i < n; i++) {
-    const x = e[3 * i];
-    const y = e[3 * i + 1];
-    const z = e[3 * i + 2];
-    len[i] = Math.sqrt(x * x + y * y + z * z);
-    out[i] = d.flags[i] & IN_FIT ? 0 : 1;
-  }
-  const always = [...worstK(len, WORST_ARROWS, d.flags, IN_FIT), ...worstK(len, OUT_ARROWS, out, 1)];
-  if (d.worst >= 0) always.push(d.worst);
-  return drawnPoints(n, always, ARROW_BUDGET);
-}
-
 /** An arrowhead at (qx, qy) pointing away from (px, py), as path data. */
 function head(px: number, py: number, qx: number, qy: number): string {
   const len = Math.hypot(qx - px, qy - py);
@@ -142,11 +38,12 @@ function head(px: number, py: number, qx: number, qy: number): string {
   return `M${r(qx - s * ux + 0.5 * s * uy)} ${r(qy - s * uy - 0.5 * s * ux)}L${r(qx)} ${r(qy)}L${r(qx - s * ux - 0.5 * s * uy)} ${r(qy - s * uy + 0.5 * s * ux)}`;
 }
 
-function panel(d: VectorData, axes: [number, number], title: string, k: number, label: (i: number) => boolean, drawn: Uint32Array, note: string | null, box: Float64Array): SVGElement {
+function panel(d: VectorPlot, axes: [number, number], title: string, label: (j: number) => boolean, note: string | null): SVGElement {
   // Marker ids unique in the document, which may hold several calculators and both panels.
   const ids = { fit: nextId('arrow'), worst: nextId('arrow'), out: nextId('arrow') };
   const [u, v] = axes;
-  const n = count(d);
+  const k = d.factor;
+  const box = d.box;
   // The panel holds every point and the arrow tips of the points in the fit; tips of points out
   // of the fit do not size it (their arrows may be long); they are clipped.
   const [x0, x1, y0, y1] = [box[2 * u], box[2 * u + 1], box[2 * v], box[2 * v + 1]];
@@ -163,31 +60,33 @@ function panel(d: VectorData, axes: [number, number], title: string, k: number, 
   // Axis symbols and point IDs are data, the same in every language.
   svg.append(el('text', { x: W - 8, y: H - 8, 'text-anchor': 'end', class: 'vector-axis', 'data-raw': 'true' }, `${axisName(u)} →`));
   svg.append(el('text', { x: 8, y: H - 8, class: 'vector-axis', 'data-raw': 'true' }, `↑ ${axisName(v)}`));
-  const ends = (i: number) => {
-    const [x, y] = [at(d, i, u), at(d, i, v)];
-    return [X(x), Y(y), X(x + k * d.residuals[3 * i + u]), Y(y + k * d.residuals[3 * i + v])];
+  const ends = (j: number) => {
+    const x = d.a[3 * j + u];
+    const y = d.a[3 * j + v];
+    return [X(x), Y(y), X(x + k * d.e[3 * j + u]), Y(y + k * d.e[3 * j + v])];
   };
-  if (n <= SEPARATE_ARROWS) {
+  const m = d.index.length;
+  if (d.count <= SEPARATE_ARROWS) {
     // A few points: one line and one dot each, as always.
-    for (const i of drawn) {
-      const [px, py, qx, qy] = ends(i);
-      const inFit = used(d, i);
-      const colour = i === d.worst ? '#b00020' : inFit ? '#1f5fa8' : '#8a939c';
-      svg.append(el('line', { x1: px, y1: py, x2: qx, y2: qy, stroke: colour, 'stroke-width': 1.6, 'stroke-dasharray': inFit ? 'none' : '4 3', 'marker-end': `url(#${inFit ? (i === d.worst ? ids.worst : ids.fit) : ids.out})` }));
+    for (let j = 0; j < m; j++) {
+      const [px, py, qx, qy] = ends(j);
+      const inFit = d.inFit[j] === 1;
+      const colour = j === d.worst ? '#b00020' : inFit ? '#1f5fa8' : '#8a939c';
+      svg.append(el('line', { x1: px, y1: py, x2: qx, y2: qy, stroke: colour, 'stroke-width': 1.6, 'stroke-dasharray': inFit ? 'none' : '4 3', 'marker-end': `url(#${inFit ? (j === d.worst ? ids.worst : ids.fit) : ids.out})` }));
       svg.append(el('circle', { cx: px, cy: py, r: 3, fill: inFit ? colour : '#fff', stroke: colour, 'stroke-width': 1.2 }));
-      if (label(i)) svg.append(el('text', { x: px + 5, y: py - 5, class: i === d.worst ? 'vector-worst' : 'vector-label', 'data-raw': 'true' }, packedAt(d.ids, i)));
+      if (label(j)) svg.append(el('text', { x: px + 5, y: py - 5, class: j === d.worst ? 'vector-worst' : 'vector-label', 'data-raw': 'true' }, d.ids[j]));
     }
   } else {
     // Many: one path per kind (arrows with their heads, and dots), so the drawing is a handful
     // of nodes whatever the sample; the worst point on top, by name.
     const paths = { fit: '', out: '', dotsFit: '', dotsOut: '' };
     const r1 = (x: number) => Math.round(x * 10) / 10;
-    for (const i of drawn) {
-      if (i === d.worst) continue;
-      const [px, py, qx, qy] = ends(i);
+    for (let j = 0; j < m; j++) {
+      if (j === d.worst) continue;
+      const [px, py, qx, qy] = ends(j);
       const line = `M${r1(px)} ${r1(py)}L${r1(qx)} ${r1(qy)}${head(px, py, qx, qy)}`;
       const dot = `M${r1(px - 2)} ${r1(py)}a2 2 0 1 0 4 0a2 2 0 1 0 -4 0`;
-      if (used(d, i)) [paths.fit, paths.dotsFit] = [paths.fit + line, paths.dotsFit + dot];
+      if (d.inFit[j] === 1) [paths.fit, paths.dotsFit] = [paths.fit + line, paths.dotsFit + dot];
       else [paths.out, paths.dotsOut] = [paths.out + line, paths.dotsOut + dot];
     }
     if (paths.fit) svg.append(el('path', { d: paths.fit, stroke: '#1f5fa8', 'stroke-width': 1.1, fill: 'none', opacity: 0.85 }));
@@ -198,7 +97,7 @@ function panel(d: VectorData, axes: [number, number], title: string, k: number, 
       const [px, py, qx, qy] = ends(d.worst);
       svg.append(el('line', { x1: px, y1: py, x2: qx, y2: qy, stroke: '#b00020', 'stroke-width': 1.6, 'marker-end': `url(#${ids.worst})` }));
       svg.append(el('circle', { cx: px, cy: py, r: 3, fill: '#b00020', stroke: '#b00020', 'stroke-width': 1.2 }));
-      svg.append(el('text', { x: px + 5, y: py - 5, class: 'vector-worst', 'data-raw': 'true' }, packedAt(d.ids, d.worst)));
+      svg.append(el('text', { x: px + 5, y: py - 5, class: 'vector-worst', 'data-raw': 'true' }, d.ids[d.worst]));
     }
   }
   const defs = el('defs', {});
@@ -214,37 +113,28 @@ function panel(d: VectorData, axes: [number, number], title: string, k: number, 
 function render(c: Ctx): HTMLElement {
   const { t, result } = c;
   const section = h('section', { class: 'vectors-section', attrs: { 'aria-labelledby': 'vectors-title', 'data-testid': 'vectors' } }, h('h2', { id: 'vectors-title' }, t('vectors.title')));
-  const fit = result.fit?.ok ? result.fit.value : null;
-  if (!fit || !result.pairing?.ok) return section;
-  const data: VectorData = {
-    ids: fit.residuals.ids,
-    transformed: fit.report.transformed,
-    residuals: fit.report.residuals,
-    flags: fit.residuals.flags,
-    worst: fit.worst,
-  };
-  const n = count(data);
-  if (n === 0) return section;
-  const k = exaggeration(data);
-  const box = bounds(data, k);
-  const drawn = arrowsDrawn(data);
-  const sampled = drawn.length < n;
-  const note = sampled ? t('vectors.drawn', { shown: drawn.length, count: n }) : null;
+  const plot = result.fit?.ok ? result.plots?.vectors : null;
+  if (!plot || !result.pairing?.ok) return section;
+  const n = plot.count;
+  const shown = plot.index.length;
+  const sampled = shown < n;
+  const note = sampled ? t('vectors.drawn', { shown, count: n }) : null;
   // Every ID while they stay legible; beyond that only the worst point's.
-  const label = (i: number) => n <= 30 || i === data.worst;
+  const label = (j: number) => n <= 30 || j === plot.worst;
   append(section, [
-    h('p', { class: 'hint' }, t('vectors.caption', { factor: String(k) })),
+    h('p', { class: 'hint' }, t('vectors.caption', { factor: String(plot.factor) })),
     h('div', { class: 'vector-panels' },
-      panel(data, [0, 1], t('vectors.plan'), k, label, drawn, note, box) as unknown as HTMLElement,
-      panel(data, [0, 2], t('vectors.elevation'), k, label, drawn, note, box) as unknown as HTMLElement,
+      panel(plot, [0, 1], t('vectors.plan'), label, note) as unknown as HTMLElement,
+      panel(plot, [0, 2], t('vectors.elevation'), label, note) as unknown as HTMLElement,
     ),
-    sampled ? h('p', { class: 'hint', attrs: { 'data-testid': 'vectors-sampled' } }, t('vectors.sampled', { shown: drawn.length, count: n, worst: WORST_ARROWS, flagged: OUT_ARROWS })) : null,
+    sampled ? h('p', { class: 'hint', attrs: { 'data-testid': 'vectors-sampled' } }, t('vectors.sampled', { shown, count: n, worst: WORST_ARROWS, flagged: OUT_ARROWS })) : null,
     h('p', { class: 'hint' }, t('vectors.key')),
   ]);
   return section;
 }
 
+/** Drawn from the plot the engine made once per fit (result.plots): ≤ ARROW_BUDGET arrows. */
 export const vectors: Section = {
-  deps: (c) => [c.lang, c.result.fit],
+  deps: (c) => [c.lang, c.result.fit?.ok, c.result.plots?.vectors],
   render,
 };
