@@ -233,7 +233,10 @@ const LOO_CHUNK = 50_000;
  * that computes them. */
 interface Fitted {
   report: FitReport;
-  pending: { buffer: PointBuffer; handle: BufferFit } | null;
+  /** The common points in wasm memory, for the comparison's other models; freed with the fit. */
+  buffer: PointBuffer;
+  /** The leave-one-out state, until it has been used. */
+  pending: BufferFit | null;
   /** The report with the leave-one-out residuals, once computed. */
   complete: FitReport | null;
 }
@@ -255,12 +258,11 @@ function fitPairs(a: ParsedList, b: ParsedList, p: Pairing, model: Model, exclud
     const handle = fitBuffers(buffer, { model, diagnosticsLimit: atOnce ? n : 0, copy: true });
     if (atOnce) {
       handle.free();
-      buffer.free();
-      return { report: handle.report, pending: null, complete: handle.report };
+      return { report: handle.report, buffer, pending: null, complete: handle.report };
     }
     // Deferred diagnostics: the duplicate check now (a hash pass), leave-one-out by chunks.
     const warnings = [...handle.report.warnings.filter((x) => x.code !== 'diagnostics_skipped'), ...duplicateWarnings(handle)];
-    return { report: { ...handle.report, warnings }, pending: { buffer, handle }, complete: null };
+    return { report: { ...handle.report, warnings }, buffer, pending: handle, complete: null };
   } catch (e) {
     buffer.free();
     throw e;
@@ -270,8 +272,8 @@ function fitPairs(a: ParsedList, b: ParsedList, p: Pairing, model: Model, exclud
 /** Fills in the leave-one-out residuals of a deferred fit, chunk by chunk. */
 async function completeFit(f: Fitted, ctl: Control): Promise<FitReport> {
   if (f.complete) return f.complete;
-  const { buffer, handle } = f.pending as NonNullable<Fitted['pending']>;
-  const n = buffer.points;
+  const handle = f.pending as BufferFit;
+  const n = f.buffer.points;
   const loo = new Float64Array(n);
   for (let start = 0; start < n; start += LOO_CHUNK) {
     ctl.progress('loo', start, n);
@@ -279,7 +281,6 @@ async function completeFit(f: Fitted, ctl: Control): Promise<FitReport> {
     loo.set(leaveOneOut(handle, start, Math.min(n, start + LOO_CHUNK)), start);
   }
   handle.free();
-  buffer.free();
   f.pending = null;
   f.complete = { ...f.report, leaveOneOut: loo };
   return f.complete;
@@ -326,10 +327,10 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
   const fitted = (...key: [ParsedList, ParsedList, Pairing, Model, string]): Outcome<Fitted> => {
     if (lastFit && lastFit.key.every((x, i) => Object.is(x, key[i]))) return lastFit.value;
     const old = lastFit?.value;
-    if (old?.ok && old.value.pending) {
-      old.value.pending.handle.free();
-      old.value.pending.buffer.free();
+    if (old?.ok) {
+      old.value.pending?.free();
       old.value.pending = null;
+      old.value.buffer.free();
     }
     const [a, b, p, model, excludedKey] = key;
     const excluded = new Set(excludedKey === '' ? [] : (JSON.parse(excludedKey) as string[]));
@@ -365,9 +366,16 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
   // shown as the result rather than the closed form in its place.
   const wanted = (s: AppState, a: ParsedList, b: ParsedList) =>
     s.frames.some((f) => f.uncertainty.kind !== 'none') || a.hasSigma || b.hasSigma || s.locks.held.some(Boolean) || s.statistics.snooping;
-  const compared = memoLast((a: ParsedList, b: ParsedList, p: Pairing, r: FitReport, fixedScale: number | undefined, externals: ExternalInput[]) =>
-    compareMethods(a, b, p, { weights: Array.from(r.inFit, (x) => (x ? 1 : 0)), fixedScale, externals, fitted: r }),
-  );
+  const compared = memoLast((a: ParsedList, b: ParsedList, p: Pairing, f: Fitted, r: FitReport, fixedScale: number | undefined, externals: ExternalInput[]) => {
+    const fitModel = (model: Model) => {
+      const h = fitBuffers(f.buffer, { model, diagnosticsLimit: 0, copy: true });
+      h.free();
+      return h.report;
+    };
+    // The buffer holds the closed form's weights; an adjustment's (snooping may take points out)
+    // are fitted from copies.
+    return compareMethods(a, b, p, { weights: Array.from(r.inFit, (x) => (x ? 1 : 0)), fixedScale, externals, fitted: r, fitModel: r === f.report ? fitModel : undefined });
+  });
   const bars = memoLast((c: Comparison, list: Outcome<ReturnType<typeof parseBars>>, nominal: Field, u: Field, externals: ExternalInput[]): Outcome<BarCheck> => {
     if (!list.ok) return list;
     if (!nominal.ok) return nominal;
@@ -486,7 +494,7 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
     ctl.progress('compare', 0, 1);
     const ext = externalInputs(JSON.stringify(state.externals.map((e) => e.name)), ...externalLists);
     const fixedScale = model.value.kind === 'fixed_scale' ? model.value.scale : undefined;
-    out.comparison = compared(a.value, b.value, p, report, fixedScale, ext);
+    out.comparison = compared(a.value, b.value, p, f.value, report, fixedScale, ext);
     if (out.fit?.ok) out.plots = plotsOf(out.fit.value, out.comparison, tolerance); // plots (views at scale)
     if (state.bars.text.trim() !== '') out.bars = bars(out.comparison, barsCached(state.bars.text), nominal, uncertainty, ext);
     await ctl.pause();

@@ -58,6 +58,9 @@ export interface CompareOptions {
   /** A fit of one of these models already made on the same points and weights; used as it is
    * rather than fitted again. */
   fitted?: FitReport;
+  /** Fits a model to these common points and weights (e.g. on coordinates already in wasm
+   * memory); `fit` of their coordinates without it. */
+  fitModel?: (model: Model) => FitReport;
 }
 
 function failed(kind: MethodResult['kind'], name: string, n: number, error: unknown): MethodResult {
@@ -68,12 +71,12 @@ function failed(kind: MethodResult['kind'], name: string, n: number, error: unkn
 const sameModel = (p: Model, q: Model) =>
   p.kind === q.kind && (p.kind !== 'fixed_scale' || (q.kind === 'fixed_scale' && p.scale === q.scale));
 
-function fitted(model: Model, ca: Float64Array, cb: Float64Array, weights: number[], done?: FitReport): MethodResult {
+function fitted(model: Model, fitModel: (m: Model) => FitReport, n: number, done?: FitReport): MethodResult {
   try {
-    const r = done && sameModel(done.model, model) ? done : fit(ca, cb, { model, weights, diagnosticsLimit: 0 });
+    const r = done && sameModel(done.model, model) ? done : fitModel(model);
     return { kind: model.kind, name: '', stats: r.used, error: null, residuals: r.residuals, transform: r.transform, missing: [] };
   } catch (e) {
-    return failed(model.kind, '', weights.length, e);
+    return failed(model.kind, '', n, e);
   }
 }
 
@@ -122,12 +125,17 @@ function external(ext: ExternalInput, a: ParsedList, pairing: Pairing, weights: 
  * with the same statistics; `best` names the smallest value of each figure.
  */
 export function compareMethods(a: ParsedList, b: ParsedList, pairing: Pairing, options: CompareOptions): Comparison {
-  const ca = coordinates(a, pairing.a);
-  const cb = coordinates(b, pairing.b);
+  const fitModel =
+    options.fitModel ??
+    ((): ((m: Model) => FitReport) => {
+      const ca = coordinates(a, pairing.a);
+      const cb = coordinates(b, pairing.b);
+      return (model) => fit(ca, cb, { model, weights: options.weights, diagnosticsLimit: 0 });
+    })();
   const models: Model[] = [{ kind: 'similarity' }, { kind: 'rigid' }];
   if (options.fixedScale !== undefined) models.push({ kind: 'fixed_scale', scale: options.fixedScale });
   const methods = [
-    ...models.map((m) => fitted(m, ca, cb, options.weights, options.fitted)),
+    ...models.map((m) => fitted(m, fitModel, pairing.count, options.fitted)),
     ...options.externals.map((e) => external(e, a, pairing, options.weights)),
   ];
   const best = Object.fromEntries(
