@@ -78,11 +78,15 @@ const noProgress = () => {};
 
 /**
  * What the worker deliberately does not send (worker.ts, forPage): the rigorous adjustment's
- * copy of its own inputs, `fit.value.rigorous.report.input.{a, b, covA, covB}` — the common
- * points' coordinates and covariances, which the page already has and never shows. The worker
- * sends empty arrays and nulls instead; the rest of `input` is compared like everything else.
+ * copy of its own inputs, `fit.value.rigorous.report.input.{a, b, covA, covB}`, and its per-point
+ * arrays — the page shows them through the residual columns, and the exports are built in the
+ * worker. The worker sends empty arrays and nulls instead; everything else is compared.
  */
-const STRIPPED = ['fit.value.rigorous.report.input.a', 'fit.value.rigorous.report.input.b', 'fit.value.rigorous.report.input.covA', 'fit.value.rigorous.report.input.covB'];
+const ADJ = 'fit.value.rigorous.report';
+const STRIPPED_INPUT = ['a', 'b', 'covA', 'covB'].map((k) => `${ADJ}.input.${k}`);
+const STRIPPED_POINTS = ['residuals', 'distances', 'inFit', 'redundancyNumbers'].map((k) => `${ADJ}.${k}`);
+const STRIPPED_TESTS = ['w', 'standardized', 'controlled', 't3', 't3Dof', 'rejected', 'mdb', 'mdb3', 'pValue', 't3Criticals'].map((k) => `${ADJ}.tests.${k}`);
+const STRIPPED = [...STRIPPED_INPUT, ...STRIPPED_POINTS, ...STRIPPED_TESTS];
 
 const kindOf = (v: unknown): string => {
   if (v === null) return 'null';
@@ -138,8 +142,11 @@ async function expectSame(client: EngineClient, state: AppState): Promise<Result
   // What was stripped is stripped, not altered.
   const g = got!.fit;
   if (g?.ok && g.value.rigorous) {
-    const input = g.value.rigorous.report.input;
+    const adj = g.value.rigorous.report;
+    const input = adj.input;
     expect([input.a.length, input.b.length, input.covA, input.covB]).toEqual([0, 0, null, null]);
+    const t = adj.tests;
+    expect([adj.residuals, adj.distances, adj.inFit, adj.redundancyNumbers, t.w, t.standardized, t.controlled, t.t3, t.t3Dof, t.rejected, t.mdb, t.mdb3, t.pValue, t.t3Criticals].map((x) => x.length)).toEqual(Array(14).fill(0));
   }
   return got!;
 }

@@ -60,7 +60,7 @@ export function restoreTexts(state: AppState, kept: TextSlot[], texts: Map<TextS
 
 const sameAt = <T>(p: readonly T[] | undefined, q: readonly T[]) => q.flatMap((x, i) => (p && i < p.length && Object.is(p[i], x) ? [i] : []));
 
-const ERROR_HOLDERS = ['comparison', 'bars'] as const;
+const ERROR_HOLDERS = ['fit', 'comparison', 'bars'] as const;
 
 /** Arrays of numbers, strings or booleans: nothing in them to encode. */
 const flat = (v: object) => Array.isArray(v) && (v.length === 0 || typeof v[0] !== 'object');
@@ -77,8 +77,8 @@ export function diff(id: number, result: Result, last: Result | null): Extract<R
   const sameExternals = sameAt(last?.externals, result.externals);
   if (changed.frames) changed.frames = result.frames.map((f, i) => (sameFrames.includes(i) ? null : f));
   if (changed.externals) changed.externals = result.externals.map((f, i) => (sameExternals.includes(i) ? null : f));
-  // Only the comparison and the scale-bar check hold errors as objects: the walk stays off the
-  // per-point columns.
+  // Only the fit (the adjustment's snooping error), the comparison and the scale-bar check hold
+  // errors as objects; the walk skips typed and flat arrays, so it stays off the columns.
   for (const key of ERROR_HOLDERS) if (changed[key]) (changed as Record<string, unknown>)[key] = encodeErrors(changed[key]);
   return { type: 'result', id, changed, same, sameFrames, sameExternals };
 }

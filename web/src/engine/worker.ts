@@ -16,13 +16,20 @@ function yieldTask(): Promise<void> {
   return new Promise((resolve) => setTimeout(resolve, 0));
 }
 
-/** Drops what the page does not show and cannot use: the adjustment's copy of its inputs. */
+const none = new Float64Array(0);
+
+/** Drops what the page does not show and cannot use: the adjustment's copy of its inputs and its
+ * per-point arrays (the residual columns hold what the table shows; the exports, built here, use
+ * the full result). At a million points they would be hundreds of megabytes to clone. */
 function forPage(r: Result): Result {
   const fit = r.fit;
   if (!fit?.ok || !fit.value.rigorous) return r;
   const rig = fit.value.rigorous;
-  const input = { ...rig.report.input, a: new Float64Array(0), b: new Float64Array(0), covA: null, covB: null };
-  return { ...r, fit: { ok: true, value: { ...fit.value, rigorous: { ...rig, report: { ...rig.report, input } } } } };
+  const adj = rig.report;
+  const input = { ...adj.input, a: none, b: none, covA: null, covB: null };
+  const tests = { ...adj.tests, w: none, standardized: none, controlled: [], t3: none, t3Dof: new Uint8Array(0), rejected: [], mdb: none, mdb3: none, pValue: none, t3Criticals: none };
+  const report = { ...adj, residuals: none, distances: none, inFit: [], redundancyNumbers: none, tests, input };
+  return { ...r, fit: { ok: true, value: { ...fit.value, rigorous: { ...rig, report } } } };
 }
 
 /** Serves engine requests on `port` until the worker is terminated. */
