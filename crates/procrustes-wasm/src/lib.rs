@@ -17,7 +17,7 @@ mod results;
 mod testing;
 
 pub use adjust::{adjust, transform_points, AdjustResult, TransformedPoints};
-pub use points::{fit_points, CommonPoints, PointsFit};
+pub use points::{fit_points, CommonPoints};
 pub use results::{FitResult, ScaleBarResult, Score, Stats, Transform};
 pub use testing::{instrument_covariances, snoop, test_adjustment_js, SnoopResult, Tests};
 
@@ -41,14 +41,8 @@ pub fn fit(
     diagnostics_limit: u32,
 ) -> Result<FitResult, JsError> {
     let model = model(model_kind, fixed_scale)?;
-    let options = procrustes::FitOptions {
-        model,
-        weights: weights.as_deref(),
-        diagnostics_limit: diagnostics_limit as usize,
-    };
-    procrustes::fit(triples(a, "A")?, triples(b, "B")?, &options)
-        .map(FitResult::from)
-        .map_err(|e| error(&e))
+    let (a, b) = (triples(a, "A")?, triples(b, "B")?);
+    points::fit_lists(a, b, weights.as_deref(), model, diagnostics_limit, 0)
 }
 
 /// Scores points already carried into A (by any method) against A: residuals `B′ − A`.

@@ -1,6 +1,6 @@
 //! Zero-copy fits for large inputs: the coordinates live in wasm memory ([`CommonPoints`]), JS
 //! fills them through `Float64Array` views, and the per-point results of [`fit_points`] are read
-//! as views too ([`PointsFit`]). The leave-one-out residuals are computed afterwards, for any
+//! as views too ([`FitResult`]'s `…Ptr()` methods). The leave-one-out residuals are computed afterwards, for any
 //! range of points, so that a worker can run them in chunks with progress and cancel.
 //!
 //! # Views and their lifetime
@@ -17,11 +17,11 @@
 
 use std::sync::atomic::{AtomicU32, Ordering};
 
-use procrustes::{FitOptions, FitOutputs, FitSummary};
+use procrustes::{FitOptions, FitOutputs};
 use wasm_bindgen::prelude::*;
 
 use crate::convert::{error, model, warning_json};
-use crate::results::{fit_figures, Stats, Transform};
+use crate::results::FitResult;
 
 /// Tells [`CommonPoints`] apart, so a fit's leave-one-out is never run on other points.
 static NEXT_ID: AtomicU32 = AtomicU32::new(1);
@@ -99,25 +99,14 @@ impl CommonPoints {
     }
 }
 
-/// A fit of [`CommonPoints`], `B → A`, holding its per-point results in wasm memory and the
-/// state its leave-one-out residuals are computed from.
-#[wasm_bindgen]
-pub struct PointsFit {
-    summary: FitSummary,
-    out: FitOutputs,
-    /// Leave-one-out |d| when the fit ran its diagnostics (NaN where undefined).
-    leave_one_out: Option<Vec<f64>>,
-    points_id: u32,
-}
-
 /// Fits `B → A` to the common points in wasm memory, as [`crate::fit`] does to arrays: the same
 /// options, and the same results bit for bit, without copying the coordinates in or the
 /// per-point results out.
 ///
 /// With `diagnostics_limit` ≥ the number of points the leave-one-out residuals and the duplicate
 /// check run in the fit, as in [`crate::fit`]; below it (0 defers them always) the warnings say
-/// they were skipped, and [`PointsFit::leave_one_out_range`] and
-/// [`PointsFit::duplicate_warnings_json`] compute them afterwards, at any size.
+/// they were skipped, and [`FitResult::leave_one_out_range`] and
+/// [`FitResult::duplicate_warnings_json`] compute them afterwards, at any size.
 ///
 /// # Errors
 /// Any [`procrustes::Error`] (a non-finite coordinate or weight names its point), an unknown
@@ -128,29 +117,48 @@ pub fn fit_points(
     model_kind: &str,
     fixed_scale: f64,
     diagnostics_limit: u32,
-) -> Result<PointsFit, JsError> {
+) -> Result<FitResult, JsError> {
+    let model = model(model_kind, fixed_scale)?;
+    fit_lists(
+        &points.a,
+        &points.b,
+        points.weights(),
+        model,
+        diagnostics_limit,
+        points.id,
+    )
+}
+
+/// The one fit behind [`crate::fit`] and [`fit_points`].
+pub(crate) fn fit_lists(
+    a: &[[f64; 3]],
+    b: &[[f64; 3]],
+    weights: Option<&[f64]>,
+    model: procrustes::Model,
+    diagnostics_limit: u32,
+    points_id: u32,
+) -> Result<FitResult, JsError> {
     let options = FitOptions {
-        model: model(model_kind, fixed_scale)?,
-        weights: points.weights(),
+        model,
+        weights,
         diagnostics_limit: diagnostics_limit as usize,
     };
     let mut out = FitOutputs::default();
-    let summary =
-        procrustes::fit_into(&points.a, &points.b, &options, &mut out).map_err(|e| error(&e))?;
-    let n = points.a.len();
+    let summary = procrustes::fit_into(a, b, &options, &mut out).map_err(|e| error(&e))?;
+    let n = a.len();
     let leave_one_out = (n <= options.diagnostics_limit)
         .then(|| {
             summary
                 .state
-                .leave_one_out(&points.a, &points.b, options.weights, &out.residuals, 0..n)
+                .leave_one_out(a, b, weights, &out.residuals, 0..n)
         })
         .flatten()
         .map(nan_where_undefined);
-    Ok(PointsFit {
+    Ok(FitResult {
         summary,
         out,
         leave_one_out,
-        points_id: points.id,
+        points_id,
     })
 }
 
@@ -158,8 +166,9 @@ fn nan_where_undefined(d: Vec<Option<f64>>) -> Vec<f64> {
     d.into_iter().map(|d| d.unwrap_or(f64::NAN)).collect()
 }
 
+/// Views and the deferred diagnostics.
 #[wasm_bindgen]
-impl PointsFit {
+impl FitResult {
     /// The number of common points fitted.
     #[wasm_bindgen(getter)]
     pub fn points(&self) -> u32 {
@@ -186,19 +195,14 @@ impl PointsFit {
         // A bool is one byte holding 0 or 1.
         self.out.in_fit.as_ptr().cast()
     }
-    /// Leave-one-out |d| of every point (NaN where undefined) when the fit ran its diagnostics,
-    /// else undefined: then use [`PointsFit::leave_one_out_range`].
-    #[wasm_bindgen(getter, js_name = leaveOneOut)]
-    pub fn leave_one_out(&self) -> Option<Vec<f64>> {
-        self.leave_one_out.clone()
-    }
     /// Leave-one-out |d| of the points `start..end` (0-based, end excluded), NaN where the other
     /// points cannot be fitted: bit for bit what the fit gives when it runs its diagnostics.
     /// About a microsecond a point natively: call it by chunks (say 50 000 points) to report
     /// progress and allow a cancel between them.
     ///
     /// # Errors
-    /// `start > end`, `end` beyond the points, or `points` not the object this was fitted to.
+    /// `start > end`, `end` beyond the points, or `points` not the object this was fitted to
+    /// (a fit of copied arrays has none).
     #[wasm_bindgen(js_name = leaveOneOutRange)]
     pub fn leave_one_out_range(
         &self,
@@ -242,9 +246,7 @@ impl PointsFit {
     }
 }
 
-fit_figures!(PointsFit, summary);
-
-impl PointsFit {
+impl FitResult {
     fn check(&self, points: &CommonPoints) -> Result<(), JsError> {
         if points.id == self.points_id && points.a.len() == self.out.residuals.len() {
             Ok(())

@@ -1,7 +1,7 @@
 //! Result objects handed to JavaScript. Vectors come out as `Float64Array`s: x, y, z triples for
 //! points, rows for matrices.
 
-use procrustes::{Fit, Similarity, Statistics};
+use procrustes::{FitOutputs, FitSummary, Similarity, Statistics};
 use wasm_bindgen::prelude::*;
 
 use crate::convert::{error, triples, warning_json};
@@ -13,7 +13,7 @@ fn flat(points: &[[f64; 3]]) -> Vec<f64> {
 /// A transform `a = S·R·b + T`.
 #[wasm_bindgen]
 #[derive(Clone)]
-pub struct Transform(pub(crate) Similarity);
+pub struct Transform(Similarity);
 
 impl Transform {
     pub(crate) fn inner(&self) -> &Similarity {
@@ -148,141 +148,132 @@ impl Stats {
     }
 }
 
-/// The getters of a fit's figures, shared by [`FitResult`] and
-/// [`crate::points::PointsFit`]: `$f` is the field holding a [`Fit`] or a
-/// [`procrustes::FitSummary`] (they have these fields in common).
-macro_rules! fit_figures {
-    ($t:ty, $f:tt) => {
-        #[wasm_bindgen]
-        impl $t {
-            /// The fitted transform.
-            #[wasm_bindgen(getter)]
-            pub fn transform(&self) -> Transform {
-                Transform(self.$f.transform)
-            }
-            /// Statistics over the points in the fit.
-            #[wasm_bindgen(getter)]
-            pub fn used(&self) -> Stats {
-                Stats(self.$f.used)
-            }
-            /// Statistics over all points.
-            #[wasm_bindgen(getter)]
-            pub fn all(&self) -> Stats {
-                Stats(self.$f.all)
-            }
-            /// Redundancy `3n − p`.
-            #[wasm_bindgen(getter)]
-            pub fn redundancy(&self) -> u32 {
-                self.$f.redundancy as u32
-            }
-            /// σ0.
-            #[wasm_bindgen(getter)]
-            pub fn sigma0(&self) -> f64 {
-                self.$f.sigma0
-            }
-            /// Number of parameters, 7 or 6.
-            #[wasm_bindgen(getter, js_name = parameterCount)]
-            pub fn parameter_count(&self) -> u32 {
-                self.$f.model.parameter_count() as u32
-            }
-            /// σ of Tx, Ty, Tz.
-            #[wasm_bindgen(getter, js_name = sigmaTranslation)]
-            pub fn sigma_translation(&self) -> Vec<f64> {
-                self.$f.uncertainty.translation.to_vec()
-            }
-            /// σ of the Cardan angles in arcseconds, NaN at gimbal lock.
-            #[wasm_bindgen(getter, js_name = sigmaCardanArcsec)]
-            pub fn sigma_cardan_arcsec(&self) -> Vec<f64> {
-                self.$f
-                    .uncertainty
-                    .cardan_arcsec
-                    .unwrap_or([f64::NAN; 3])
-                    .to_vec()
-            }
-            /// σ of small rotations about A's axes, arcseconds.
-            #[wasm_bindgen(getter, js_name = sigmaRotationArcsec)]
-            pub fn sigma_rotation_arcsec(&self) -> Vec<f64> {
-                self.$f.uncertainty.rotation_arcsec.to_vec()
-            }
-            /// σ of the scale in ppm, NaN when the scale is not fitted.
-            #[wasm_bindgen(getter, js_name = sigmaScalePpm)]
-            pub fn sigma_scale_ppm(&self) -> f64 {
-                self.$f.uncertainty.scale_ppm.unwrap_or(f64::NAN)
-            }
-            /// σ of R's elements, row by row.
-            #[wasm_bindgen(getter, js_name = sigmaRotationMatrix)]
-            pub fn sigma_rotation_matrix(&self) -> Vec<f64> {
-                self.$f.uncertainty.rotation_matrix.as_flattened().to_vec()
-            }
-            /// σ of the quaternion's w, x, y, z.
-            #[wasm_bindgen(getter, js_name = sigmaQuaternion)]
-            pub fn sigma_quaternion(&self) -> Vec<f64> {
-                self.$f.uncertainty.quaternion.to_vec()
-            }
-            /// The parameter covariance, row by row, in the order Tx, Ty, Tz, ωx, ωy, ωz[, S].
-            #[wasm_bindgen(getter)]
-            pub fn covariance(&self) -> Vec<f64> {
-                self.$f
-                    .uncertainty
-                    .covariance
-                    .transpose()
-                    .as_slice()
-                    .to_vec()
-            }
-            /// The warnings, as a JSON array of objects with `code` and their figures.
-            #[wasm_bindgen(getter, js_name = warningsJson)]
-            pub fn warnings_json(&self) -> String {
-                let items: Vec<String> = self.$f.warnings.iter().map(warning_json).collect();
-                format!("[{}]", items.join(","))
-            }
-        }
-    };
-}
-pub(crate) use fit_figures;
-
-/// The result of a fit, `B → A`.
+/// The result of a fit, `B → A`, from [`crate::fit`] (arrays copied in) or from
+/// [`crate::fit_points`] (points in wasm memory). Its per-point results stay in wasm memory:
+/// the getters copy them out, the `…Ptr()` methods (in the `points` module) give views.
 #[wasm_bindgen]
-pub struct FitResult(Fit);
-
-impl From<Fit> for FitResult {
-    fn from(f: Fit) -> Self {
-        FitResult(f)
-    }
+pub struct FitResult {
+    pub(crate) summary: FitSummary,
+    pub(crate) out: FitOutputs,
+    /// Leave-one-out |d| when the fit ran its diagnostics (NaN where undefined).
+    pub(crate) leave_one_out: Option<Vec<f64>>,
+    /// The [`crate::CommonPoints`] fitted, 0 for arrays copied in.
+    pub(crate) points_id: u32,
 }
 
 #[wasm_bindgen]
 impl FitResult {
+    /// The fitted transform.
+    #[wasm_bindgen(getter)]
+    pub fn transform(&self) -> Transform {
+        Transform(self.summary.transform)
+    }
     /// Every point of B carried into A.
     #[wasm_bindgen(getter)]
     pub fn transformed(&self) -> Vec<f64> {
-        flat(&self.0.transformed)
+        flat(&self.out.transformed)
     }
     /// Residuals `B′ − A` of every point.
     #[wasm_bindgen(getter)]
     pub fn residuals(&self) -> Vec<f64> {
-        flat(&self.0.residuals)
+        flat(&self.out.residuals)
     }
     /// |d| of every point.
     #[wasm_bindgen(getter)]
     pub fn distances(&self) -> Vec<f64> {
-        self.0.residuals.iter().map(procrustes::distance).collect()
+        self.out.distances.clone()
     }
     /// 1 where the point was in the fit.
     #[wasm_bindgen(getter, js_name = inFit)]
     pub fn in_fit(&self) -> Vec<u8> {
-        self.0.in_fit.iter().map(|&b| b as u8).collect()
+        self.out.in_fit.iter().map(|&b| b as u8).collect()
     }
-    /// Leave-one-out |d| of every point (NaN where undefined), or undefined when skipped.
+    /// Leave-one-out |d| of every point (NaN where undefined), or undefined when skipped (then
+    /// `leaveOneOutRange` computes them for points in wasm memory).
     #[wasm_bindgen(getter, js_name = leaveOneOut)]
     pub fn leave_one_out(&self) -> Option<Vec<f64>> {
-        self.0
-            .leave_one_out
-            .as_ref()
-            .map(|l| l.iter().map(|d| d.unwrap_or(f64::NAN)).collect())
+        self.leave_one_out.clone()
+    }
+    /// Statistics over the points in the fit.
+    #[wasm_bindgen(getter)]
+    pub fn used(&self) -> Stats {
+        Stats(self.summary.used)
+    }
+    /// Statistics over all points.
+    #[wasm_bindgen(getter)]
+    pub fn all(&self) -> Stats {
+        Stats(self.summary.all)
+    }
+    /// Redundancy `3n − p`.
+    #[wasm_bindgen(getter)]
+    pub fn redundancy(&self) -> u32 {
+        self.summary.redundancy as u32
+    }
+    /// σ0.
+    #[wasm_bindgen(getter)]
+    pub fn sigma0(&self) -> f64 {
+        self.summary.sigma0
+    }
+    /// Number of parameters, 7 or 6.
+    #[wasm_bindgen(getter, js_name = parameterCount)]
+    pub fn parameter_count(&self) -> u32 {
+        self.summary.model.parameter_count() as u32
+    }
+    /// σ of Tx, Ty, Tz.
+    #[wasm_bindgen(getter, js_name = sigmaTranslation)]
+    pub fn sigma_translation(&self) -> Vec<f64> {
+        self.summary.uncertainty.translation.to_vec()
+    }
+    /// σ of the Cardan angles in arcseconds, NaN at gimbal lock.
+    #[wasm_bindgen(getter, js_name = sigmaCardanArcsec)]
+    pub fn sigma_cardan_arcsec(&self) -> Vec<f64> {
+        self.summary
+            .uncertainty
+            .cardan_arcsec
+            .unwrap_or([f64::NAN; 3])
+            .to_vec()
+    }
+    /// σ of small rotations about A's axes, arcseconds.
+    #[wasm_bindgen(getter, js_name = sigmaRotationArcsec)]
+    pub fn sigma_rotation_arcsec(&self) -> Vec<f64> {
+        self.summary.uncertainty.rotation_arcsec.to_vec()
+    }
+    /// σ of the scale in ppm, NaN when the scale is not fitted.
+    #[wasm_bindgen(getter, js_name = sigmaScalePpm)]
+    pub fn sigma_scale_ppm(&self) -> f64 {
+        self.summary.uncertainty.scale_ppm.unwrap_or(f64::NAN)
+    }
+    /// σ of R's elements, row by row.
+    #[wasm_bindgen(getter, js_name = sigmaRotationMatrix)]
+    pub fn sigma_rotation_matrix(&self) -> Vec<f64> {
+        self.summary
+            .uncertainty
+            .rotation_matrix
+            .as_flattened()
+            .to_vec()
+    }
+    /// σ of the quaternion's w, x, y, z.
+    #[wasm_bindgen(getter, js_name = sigmaQuaternion)]
+    pub fn sigma_quaternion(&self) -> Vec<f64> {
+        self.summary.uncertainty.quaternion.to_vec()
+    }
+    /// The parameter covariance, row by row, in the order Tx, Ty, Tz, ωx, ωy, ωz[, S].
+    #[wasm_bindgen(getter)]
+    pub fn covariance(&self) -> Vec<f64> {
+        self.summary
+            .uncertainty
+            .covariance
+            .transpose()
+            .as_slice()
+            .to_vec()
+    }
+    /// The warnings, as a JSON array of objects with `code` and their figures.
+    #[wasm_bindgen(getter, js_name = warningsJson)]
+    pub fn warnings_json(&self) -> String {
+        let items: Vec<String> = self.summary.warnings.iter().map(warning_json).collect();
+        format!("[{}]", items.join(","))
     }
 }
-
-fit_figures!(FitResult, 0);
 
 /// Residuals and statistics of an external result.
 #[wasm_bindgen]

@@ -5,6 +5,11 @@
 //! The rigorous adjustment of 1 000 points with full covariances in both frames is timed against
 //! the closed-form fit of the same points (diagnostics off, and as the page runs it).
 //!
+//! `fit_into` is the fit as the zero-copy wasm path runs it: outputs kept between fits (no
+//! allocation), |d| included, leave-one-out deferred; `leave_one_out` times the deferred
+//! leave-one-out of 10⁴ of 10⁶ points (Melem/s = million points per second). Their figures at 10⁶
+//! are what `npm run bench:web --native` sets the wasm against.
+//!
 //! Run with `cargo bench -p procrustes`.
 
 use std::hint::black_box;
@@ -13,7 +18,7 @@ use std::time::Instant;
 use criterion::{criterion_group, BenchmarkId, Criterion, Throughput};
 use procrustes::nalgebra::{Matrix3, Vector3};
 use procrustes::rotation::CardanAngles;
-use procrustes::{adjust, fit, AdjustOptions, Cov3, FitOptions, Similarity};
+use procrustes::{adjust, fit, fit_into, AdjustOptions, Cov3, FitOptions, FitOutputs, Similarity};
 
 const SIZES: [usize; 4] = [10, 1_000, 100_000, 1_000_000];
 
@@ -81,6 +86,31 @@ fn bench(c: &mut Criterion) {
             z.iter(|| fit(black_box(&a), black_box(&b), &FitOptions::default()).unwrap())
         });
     }
+    group.finish();
+
+    let deferred = FitOptions {
+        diagnostics_limit: 0,
+        ..Default::default()
+    };
+    let mut group = c.benchmark_group("fit_into");
+    for n in SIZES {
+        let (a, b) = data(n);
+        let mut out = FitOutputs::default();
+        group.throughput(Throughput::Elements(n as u64));
+        group.bench_with_input(BenchmarkId::from_parameter(n), &n, |z, _| {
+            z.iter(|| fit_into(black_box(&a), black_box(&b), &deferred, &mut out).unwrap())
+        });
+    }
+    group.finish();
+
+    let (a, b) = data(1_000_000);
+    let mut out = FitOutputs::default();
+    let state = fit_into(&a, &b, &deferred, &mut out).unwrap().state;
+    let mut group = c.benchmark_group("leave_one_out");
+    group.throughput(Throughput::Elements(10_000));
+    group.bench_function(BenchmarkId::new("of_1000000", 10_000), |z| {
+        z.iter(|| state.leave_one_out(&a, &b, None, &out.residuals, 0..10_000))
+    });
     group.finish();
 
     let (a, b, ca, cb) = adjust_inputs();

@@ -24,6 +24,7 @@ use crate::{Frame, Model, Warning};
 
 /// Leave-one-out `|d|` for the points in `range` (within the lists: the caller checks);
 /// `None` where the remaining points cannot be fitted.
+#[inline]
 pub(crate) fn leave_one_out(
     a: &[[f64; 3]],
     b: &[[f64; 3]],

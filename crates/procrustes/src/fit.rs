@@ -168,6 +168,7 @@ impl FitState {
     ///
     /// Returns `None` (and computes nothing) when `range` is not within `0..points()` or a list
     /// does not have `points()` entries.
+    #[inline]
     pub fn leave_one_out(
         &self,
         a: &[[f64; 3]],
@@ -274,6 +275,7 @@ pub fn fit(a: &[[f64; 3]], b: &[[f64; 3]], options: &FitOptions<'_>) -> Result<F
 ///
 /// # Errors
 /// As [`fit`].
+#[inline]
 pub fn fit_into(
     a: &[[f64; 3]],
     b: &[[f64; 3]],
@@ -283,6 +285,12 @@ pub fn fit_into(
     fit_core(a, b, options, out, true)
 }
 
+// `fit_into`, `fit_core`, the moment passes and the leave-one-out loop are `#[inline]`, so that a
+// caller in another crate compiles its own copy at its own opt-level: the wasm adapter builds at
+// opt-level 3 and the core at "z" (Cargo.toml), so the hot loops run fast in the browser (6×
+// measured at 10⁶ points) while the rest of the core stays small. Floating point is the same at
+// every level: the copies give the same bits.
+#[inline]
 fn fit_core(
     a: &[[f64; 3]],
     b: &[[f64; 3]],
@@ -338,7 +346,7 @@ fn fit_core(
         let e: [f64; 3] = (pred - (Vector3::from(*pa) - oa)).into();
         let w = weight(i);
         all_stats.add(i, &e);
-        if w > 0.0 {
+        if w > 0.0 && options.weights.is_some() {
             used_stats.add(i, &e);
             weighted_sq += w * (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
         }
@@ -348,6 +356,12 @@ fn fit_core(
             distances.push(distance(&e));
         }
         residuals.push(e);
+    }
+    if options.weights.is_none() {
+        // Every point is in the fit with weight 1: the same sums over the same points, in the
+        // same order (1·x = x), so they are taken once.
+        used_stats = all_stats;
+        weighted_sq = all_stats.sum_sq();
     }
     let all = all_stats.finish();
     if !(all.mean_error.is_finite()) {

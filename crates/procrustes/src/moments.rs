@@ -74,6 +74,7 @@ const UPPER: [(usize, usize); 6] = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 
 /// offsets do not swamp the sums), rounded to doubles: the shift origins of the second pass.
 /// Weights are validated by the caller's pass; here an invalid one only spoils the origin, which
 /// that pass then reports.
+#[inline]
 fn centroids(
     a: &[[f64; 3]],
     b: &[[f64; 3]],
@@ -107,6 +108,7 @@ fn centroids(
 ///
 /// # Errors
 /// Non-finite coordinates, invalid weights, and fewer than three used points.
+#[inline]
 pub(crate) fn accumulate(
     a: &[[f64; 3]],
     b: &[[f64; 3]],
@@ -193,6 +195,7 @@ pub(crate) fn accumulate(
 impl Moments {
     /// The moments with one used point taken out: an exact rank-one downdate of the centred
     /// sums. Returns `None` when fewer than three points would remain.
+    #[inline]
     pub fn without(&self, a: &[f64; 3], b: &[f64; 3], w: f64) -> Option<Moments> {
         if self.used <= 3 {
             return None;

@@ -44,6 +44,7 @@ pub(crate) struct Accumulator {
     sum: [f64; 3],
     max_abs: [f64; 3],
     max_sq: f64,
+    sum_d2: f64,
     worst_point: Option<usize>,
     count: usize,
 }
@@ -59,11 +60,17 @@ impl Accumulator {
             }
         }
         let d2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+        self.sum_d2 += d2;
         if d2 > self.max_sq || self.worst_point.is_none() {
             self.max_sq = d2;
             self.worst_point = Some(i);
         }
         self.count += 1;
+    }
+
+    /// `Σ|e|²` summed point by point, as a fit's `Σw|e|²` is when every weight is 1.
+    pub fn sum_sq(&self) -> f64 {
+        self.sum_d2
     }
 
     pub fn finish(&self) -> Statistics {

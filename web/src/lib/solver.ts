@@ -156,7 +156,7 @@ function assemble(
 /** What a FitReport holds besides its per-point arrays, the same for both kinds of fit. */
 type Figures = Omit<FitReport, 'transformed' | 'residuals' | 'distances' | 'inFit' | 'inFitFlags' | 'leaveOneOut'>;
 
-function figures(r: wasm.FitResult | wasm.PointsFit, model: Model): Figures {
+function figures(r: wasm.FitResult, model: Model): Figures {
   const t = r.transform;
   const inv = t.inverse();
   try {
@@ -269,14 +269,14 @@ export class PointBuffer {
 /** A fit of a PointBuffer: its report, and what computes the deferred diagnostics. */
 export class BufferFit {
   /** @internal */
-  readonly inner: wasm.PointsFit;
+  readonly inner: wasm.FitResult;
   /** The buffer fitted: leave-one-out reads its coordinates, which must not change meanwhile. */
   readonly buffer: PointBuffer;
   /** The same shape as `fit()`'s; see `fitBuffers` for which arrays are views. */
   readonly report: FitReport;
 
   /** @internal */
-  constructor(inner: wasm.PointsFit, buffer: PointBuffer, report: FitReport) {
+  constructor(inner: wasm.FitResult, buffer: PointBuffer, report: FitReport) {
     this.inner = inner;
     this.buffer = buffer;
     this.report = report;
