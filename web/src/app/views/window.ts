@@ -89,5 +89,6 @@ export function sliceAt(scrollTop: number, g: Rows, overscan = 5): Slice {
 
 /** The row at `y` px below the top of the view (for hit tests and keyboard paging). */
 export function rowAt(y: number, scrollTop: number, g: Rows): number {
-  return Math.min(g.count - 1, Math.max(0, Math.floor((realOffset(scrollTop, g) + y) / g.rowHeight)));
+  // A row's top edge counts as the row despite rounding in the scaled mapping (1e-6 px).
+  return Math.min(g.count - 1, Math.max(0, Math.floor((realOffset(scrollTop, g) + y + 1e-6) / g.rowHeight)));
 }
