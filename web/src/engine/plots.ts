@@ -86,7 +86,24 @@ export interface VectorPlot {
   inFit: Uint8Array;
   /** Position in `index` of the worst point in the fit, or −1. */
   worst: number;
+  /** The plan (x, y) and elevation (x, z) panels in the panel's pixels (VECTOR_PANEL). */
+  panels: [VectorPanel, VectorPanel];
 }
+
+/** One panel of the vector plot, in pixels of a VECTOR_PANEL-sized SVG. */
+export interface VectorPanel {
+  /** Per drawn point its position and its exaggerated arrow tip: px, py, qx, qy. */
+  ends: Float64Array;
+  /** Above SEPARATE_ARROWS points, the arrows (with heads) and dots of the points in and out of
+   * the fit as SVG path data, the worst point left out (drawn on its own); null below. */
+  paths: { fit: string; dotsFit: string; out: string; dotsOut: string } | null;
+}
+
+/** The vector plot's panel size, px (the SVG scales as a picture). */
+export const VECTOR_PANEL = { width: 420, height: 300, pad: 28 };
+/** Up to this many points each arrow is an element of its own (a line with a marker); above,
+ * the arrows of a kind are one path, so that a redraw costs a handful of nodes. */
+export const SEPARATE_ARROWS = 200;
 
 export interface Plots {
   chart: ChartPlot;
@@ -235,7 +252,8 @@ export function vectorPlot(ids: PackedStrings, transformed: Float64Array, residu
     index = drawnPoints(n, always, ARROW_BUDGET);
   }
   const m = index.length;
-  const plot: VectorPlot = { count: n, factor, box, index, ids: new Array<string>(m), a: new Float64Array(3 * m), e: new Float64Array(3 * m), inFit: new Uint8Array(m), worst: -1 };
+  const none: VectorPanel = { ends: new Float64Array(0), paths: null };
+  const plot: VectorPlot = { count: n, factor, box, index, ids: new Array<string>(m), a: new Float64Array(3 * m), e: new Float64Array(3 * m), inFit: new Uint8Array(m), worst: -1, panels: [none, none] };
   for (let j = 0; j < m; j++) {
     const i = index[j];
     plot.ids[j] = packedAt(ids, i);
@@ -246,7 +264,67 @@ export function vectorPlot(ids: PackedStrings, transformed: Float64Array, residu
     plot.inFit[j] = flags[i] & IN_FIT ? 1 : 0;
     if (i === worst) plot.worst = j;
   }
+  plot.panels = [panelOf(plot, 0, 1), panelOf(plot, 0, 2)];
   return plot;
+}
+
+const r1 = (x: number) => Math.round(x * 10) / 10;
+
+/** An arrowhead at (qx, qy) pointing away from (px, py), as path data. */
+function arrowHead(px: number, py: number, qx: number, qy: number): string {
+  const len = Math.hypot(qx - px, qy - py);
+  if (len < 0.5) return '';
+  const ux = (qx - px) / len;
+  const uy = (qy - py) / len;
+  const s = Math.min(5, len * 0.6);
+  return `M${r1(qx - s * ux + 0.5 * s * uy)} ${r1(qy - s * uy - 0.5 * s * ux)}L${r1(qx)} ${r1(qy)}L${r1(qx - s * ux - 0.5 * s * uy)} ${r1(qy - s * uy + 0.5 * s * ux)}`;
+}
+
+/** The panel of axes (u, v): every point and the arrow tips of the points in the fit inside it;
+ * tips of points out of the fit do not size it (their arrows may be long) and are clipped. */
+function panelOf(d: VectorPlot, u: number, v: number): VectorPanel {
+  const { width: W, height: H, pad } = VECTOR_PANEL;
+  const box = d.box;
+  const x0 = box[2 * u];
+  const x1 = box[2 * u + 1];
+  const y0 = box[2 * v];
+  const y1 = box[2 * v + 1];
+  const scale = Math.min((W - 2 * pad) / (x1 - x0 || 1), (H - 2 * pad) / (y1 - y0 || 1));
+  const cx = (x0 + x1) / 2;
+  const cy = (y0 + y1) / 2;
+  const m = d.index.length;
+  const ends = new Float64Array(4 * m);
+  const k = d.factor;
+  for (let j = 0; j < m; j++) {
+    const x = d.a[3 * j + u];
+    const y = d.a[3 * j + v];
+    ends[4 * j] = W / 2 + (x - cx) * scale;
+    ends[4 * j + 1] = H / 2 - (y - cy) * scale;
+    ends[4 * j + 2] = W / 2 + (x + k * d.e[3 * j + u] - cx) * scale;
+    ends[4 * j + 3] = H / 2 - (y + k * d.e[3 * j + v] - cy) * scale;
+  }
+  if (d.count <= SEPARATE_ARROWS) return { ends, paths: null };
+  const fit: string[] = [];
+  const dotsFit: string[] = [];
+  const out: string[] = [];
+  const dotsOut: string[] = [];
+  for (let j = 0; j < m; j++) {
+    if (j === d.worst) continue;
+    const px = ends[4 * j];
+    const py = ends[4 * j + 1];
+    const qx = ends[4 * j + 2];
+    const qy = ends[4 * j + 3];
+    const line = `M${r1(px)} ${r1(py)}L${r1(qx)} ${r1(qy)}${arrowHead(px, py, qx, qy)}`;
+    const dot = `M${r1(px - 2)} ${r1(py)}a2 2 0 1 0 4 0a2 2 0 1 0 -4 0`;
+    if (d.inFit[j] === 1) {
+      fit.push(line);
+      dotsFit.push(dot);
+    } else {
+      out.push(line);
+      dotsOut.push(dot);
+    }
+  }
+  return { ends, paths: { fit: fit.join(''), dotsFit: dotsFit.join(''), out: out.join(''), dotsOut: dotsOut.join('') } };
 }
 
 /** The comparison's charts: each method's residuals in the residual unit (`factor` from the

@@ -152,17 +152,17 @@ function fillRow(tr: HTMLTableRowElement, c: Ctx, r: Residuals, i: number, p: nu
   tr.dataset.id = id;
   tr.setAttribute('aria-rowindex', String(p + 2));
   const cells = tr.children;
-  cells[0].replaceChildren(data(String(i + 1)));
-  cells[1].replaceChildren(data(id, 'id'));
-  cells[2].replaceChildren(data(signed(r.dx[i], dec)));
-  cells[3].replaceChildren(data(signed(r.dy[i], dec)));
-  cells[4].replaceChildren(data(signed(r.dz[i], dec)));
-  cells[5].replaceChildren(data(fixed(r.d[i], dec)), over ? h('span', { class: 'flag' }, t('residuals.overTolerance')) : '');
-  cells[6].replaceChildren(data(fixed(r.loo[i], dec)));
-  cells[7].replaceChildren(data(fixed(r.w[i], dec + 1)));
+  cell(cells[0], String(i + 1));
+  cell(cells[1], id, 'id');
+  cell(cells[2], signed(r.dx[i], dec));
+  cell(cells[3], signed(r.dy[i], dec));
+  cell(cells[4], signed(r.dz[i], dec));
+  cell(cells[5], fixed(r.d[i], dec), over ? t('residuals.overTolerance') : null);
+  cell(cells[6], fixed(r.loo[i], dec));
+  cell(cells[7], fixed(r.w[i], dec + 1));
   cells[8].className = rejected ? 'rejected' : '';
-  cells[8].replaceChildren(data(fixed(r.test[i], 2)), rejected ? h('span', { class: 'flag' }, t('residuals.rejected')) : '');
-  cells[9].replaceChildren(data(fixed(r.mdb[i], dec)));
+  cell(cells[8], fixed(r.test[i], 2), rejected ? t('residuals.rejected') : null);
+  cell(cells[9], fixed(r.mdb[i], dec));
   const last = cells[CELLS - 1];
   const box = last.querySelector('input');
   if (box) {
@@ -173,6 +173,17 @@ function fillRow(tr: HTMLTableRowElement, c: Ctx, r: Residuals, i: number, p: nu
   const mark = last.querySelector('.flag');
   if (used) mark?.remove();
   else if (!mark) last.append(h('span', { class: 'flag' }, t('residuals.excludedMark')));
+}
+
+/** A cell's figure (data) and an optional flag after it, changed in place. */
+function cell(td: Element, text: string, flag: string | null = null, cls = 'num'): void {
+  let value = td.firstElementChild as HTMLElement | null;
+  if (!value) td.append((value = data(text, cls)));
+  else if (value.textContent !== text) value.textContent = text;
+  const mark = value.nextElementSibling;
+  if (flag === null) mark?.remove();
+  else if (!mark) td.append(h('span', { class: 'flag' }, flag));
+  else if (mark.textContent !== flag) mark.textContent = flag;
 }
 
 /** One body row, filled. */

@@ -6,20 +6,15 @@
 // out of the fit, and an even sample of the rest in list order; every point still sizes the plot
 // and the plot says how many arrows of how many it shows. The A coordinates are the fit report's
 // B′ − (B′ − A): the parsed lists need not be at hand (they stay in the worker).
-import { ALL_ARROWS, OUT_ARROWS, WORST_ARROWS, niceStep, type VectorPlot } from '../../engine/plots';
+import { ALL_ARROWS, OUT_ARROWS, VECTOR_PANEL, WORST_ARROWS, niceStep, type VectorPanel, type VectorPlot } from '../../engine/plots';
 import { append, h, nextId } from '../dom';
 import type { Ctx, Section } from '../view';
 
 export { ALL_ARROWS, niceStep };
 
-/** Up to this many points each arrow is an element of its own (a line with a marker); above,
- * the arrows of a kind are one path, so that a redraw costs a handful of nodes. */
-const SEPARATE_ARROWS = 200;
-
 const SVG = 'http://www.w3.org/2000/svg';
-const W = 420;
-const H = 300;
-const PAD = 28;
+const W = VECTOR_PANEL.width;
+const H = VECTOR_PANEL.height;
 
 function el(tag: string, attrs: Record<string, string | number>, text?: string): SVGElement {
   const e = document.createElementNS(SVG, tag);
@@ -28,30 +23,12 @@ function el(tag: string, attrs: Record<string, string | number>, text?: string):
   return e;
 }
 
-/** An arrowhead at (qx, qy) pointing away from (px, py), as path data. */
-function head(px: number, py: number, qx: number, qy: number): string {
-  const len = Math.hypot(qx - px, qy - py);
-  if (len < 0.5) return '';
-  const [ux, uy] = [(qx - px) / len, (qy - py) / len];
-  const s = Math.min(5, len * 0.6);
-  const r = (v: number) => Math.round(v * 10) / 10;
-  return `M${r(qx - s * ux + 0.5 * s * uy)} ${r(qy - s * uy - 0.5 * s * ux)}L${r(qx)} ${r(qy)}L${r(qx - s * ux - 0.5 * s * uy)} ${r(qy - s * uy + 0.5 * s * ux)}`;
-}
-
-function panel(d: VectorPlot, axes: [number, number], title: string, label: (j: number) => boolean, note: string | null): SVGElement {
+/** One panel drawn from its pixels (engine/plots.ts): a line and a dot per point when they are
+ * few, else a path per kind, the worst point on top by name. */
+function panel(d: VectorPlot, p: VectorPanel, axes: [number, number], title: string, label: (j: number) => boolean, note: string | null): SVGElement {
   // Marker ids unique in the document, which may hold several calculators and both panels.
   const ids = { fit: nextId('arrow'), worst: nextId('arrow'), out: nextId('arrow') };
   const [u, v] = axes;
-  const k = d.factor;
-  const box = d.box;
-  // The panel holds every point and the arrow tips of the points in the fit; tips of points out
-  // of the fit do not size it (their arrows may be long); they are clipped.
-  const [x0, x1, y0, y1] = [box[2 * u], box[2 * u + 1], box[2 * v], box[2 * v + 1]];
-  const scale = Math.min((W - 2 * PAD) / (x1 - x0 || 1), (H - 2 * PAD) / (y1 - y0 || 1));
-  const cx = (x0 + x1) / 2;
-  const cy = (y0 + y1) / 2;
-  const X = (x: number) => W / 2 + (x - cx) * scale;
-  const Y = (y: number) => H / 2 - (y - cy) * scale;
   const svg = el('svg', { viewBox: `0 0 ${W} ${H}`, width: W, height: H, class: 'vectors', role: 'img', 'aria-label': note ? `${title}; ${note}` : title });
   svg.append(el('rect', { x: 0.5, y: 0.5, width: W - 1, height: H - 1, fill: 'none', stroke: '#d5dae0' }));
   svg.append(el('text', { x: 8, y: 16, class: 'vector-title' }, title));
@@ -60,13 +37,9 @@ function panel(d: VectorPlot, axes: [number, number], title: string, label: (j: 
   // Axis symbols and point IDs are data, the same in every language.
   svg.append(el('text', { x: W - 8, y: H - 8, 'text-anchor': 'end', class: 'vector-axis', 'data-raw': 'true' }, `${axisName(u)} →`));
   svg.append(el('text', { x: 8, y: H - 8, class: 'vector-axis', 'data-raw': 'true' }, `↑ ${axisName(v)}`));
-  const ends = (j: number) => {
-    const x = d.a[3 * j + u];
-    const y = d.a[3 * j + v];
-    return [X(x), Y(y), X(x + k * d.e[3 * j + u]), Y(y + k * d.e[3 * j + v])];
-  };
+  const ends = (j: number) => [p.ends[4 * j], p.ends[4 * j + 1], p.ends[4 * j + 2], p.ends[4 * j + 3]];
   const m = d.index.length;
-  if (d.count <= SEPARATE_ARROWS) {
+  if (!p.paths) {
     // A few points: one line and one dot each, as always.
     for (let j = 0; j < m; j++) {
       const [px, py, qx, qy] = ends(j);
@@ -77,18 +50,7 @@ function panel(d: VectorPlot, axes: [number, number], title: string, label: (j: 
       if (label(j)) svg.append(el('text', { x: px + 5, y: py - 5, class: j === d.worst ? 'vector-worst' : 'vector-label', 'data-raw': 'true' }, d.ids[j]));
     }
   } else {
-    // Many: one path per kind (arrows with their heads, and dots), so the drawing is a handful
-    // of nodes whatever the sample; the worst point on top, by name.
-    const paths = { fit: '', out: '', dotsFit: '', dotsOut: '' };
-    const r1 = (x: number) => Math.round(x * 10) / 10;
-    for (let j = 0; j < m; j++) {
-      if (j === d.worst) continue;
-      const [px, py, qx, qy] = ends(j);
-      const line = `M${r1(px)} ${r1(py)}L${r1(qx)} ${r1(qy)}${head(px, py, qx, qy)}`;
-      const dot = `M${r1(px - 2)} ${r1(py)}a2 2 0 1 0 4 0a2 2 0 1 0 -4 0`;
-      if (d.inFit[j] === 1) [paths.fit, paths.dotsFit] = [paths.fit + line, paths.dotsFit + dot];
-      else [paths.out, paths.dotsOut] = [paths.out + line, paths.dotsOut + dot];
-    }
+    const paths = p.paths;
     if (paths.fit) svg.append(el('path', { d: paths.fit, stroke: '#1f5fa8', 'stroke-width': 1.1, fill: 'none', opacity: 0.85 }));
     if (paths.dotsFit) svg.append(el('path', { d: paths.dotsFit, fill: '#1f5fa8', stroke: 'none' }));
     if (paths.out) svg.append(el('path', { d: paths.out, stroke: '#8a939c', 'stroke-width': 1.1, 'stroke-dasharray': '4 3', fill: 'none' }));
@@ -124,8 +86,8 @@ function render(c: Ctx): HTMLElement {
   append(section, [
     h('p', { class: 'hint' }, t('vectors.caption', { factor: String(plot.factor) })),
     h('div', { class: 'vector-panels' },
-      panel(plot, [0, 1], t('vectors.plan'), label, note) as unknown as HTMLElement,
-      panel(plot, [0, 2], t('vectors.elevation'), label, note) as unknown as HTMLElement,
+      panel(plot, plot.panels[0], [0, 1], t('vectors.plan'), label, note) as unknown as HTMLElement,
+      panel(plot, plot.panels[1], [0, 2], t('vectors.elevation'), label, note) as unknown as HTMLElement,
     ),
     sampled ? h('p', { class: 'hint', attrs: { 'data-testid': 'vectors-sampled' } }, t('vectors.sampled', { shown, count: n, worst: WORST_ARROWS, flagged: OUT_ARROWS })) : null,
     h('p', { class: 'hint' }, t('vectors.key')),
