@@ -86,7 +86,10 @@ const ADJ = 'fit.value.rigorous.report';
 const STRIPPED_INPUT = ['a', 'b', 'covA', 'covB'].map((k) => `${ADJ}.input.${k}`);
 const STRIPPED_POINTS = ['residuals', 'distances', 'inFit', 'redundancyNumbers'].map((k) => `${ADJ}.${k}`);
 const STRIPPED_TESTS = ['w', 'standardized', 'controlled', 't3', 't3Dof', 'rejected', 'mdb', 'mdb3', 'pValue', 't3Criticals'].map((k) => `${ADJ}.tests.${k}`);
-const STRIPPED = [...STRIPPED_INPUT, ...STRIPPED_POINTS, ...STRIPPED_TESTS];
+const STRIPPED_FIT = ['transformed', 'residuals', 'distances', 'leaveOneOut', 'inFit'].map((k) => `fit.value.report.${k}`);
+const STRIPPED = [...STRIPPED_INPUT, ...STRIPPED_POINTS, ...STRIPPED_TESTS, ...STRIPPED_FIT];
+/** Each method's residuals in the comparison: the plots carry what the charts draw. */
+const STRIPPED_PATTERN = /^comparison\.methods\.\d+\.residuals$/;
 
 const kindOf = (v: unknown): string => {
   if (v === null) return 'null';
@@ -102,7 +105,7 @@ const kindOf = (v: unknown): string => {
 function differences(got: unknown, want: unknown, path = '', out: string[] = []): string[] {
   const at = path || '(root)';
   if (out.length > 20) return out;
-  if (STRIPPED.includes(path)) return out;
+  if (STRIPPED.includes(path) || STRIPPED_PATTERN.test(path)) return out;
   const [kg, kw] = [kindOf(got), kindOf(want)];
   if (kg !== kw) {
     out.push(`${at}: ${kg} against ${kw}`);
@@ -146,6 +149,8 @@ async function expectSame(client: EngineClient, state: AppState): Promise<Result
     const input = adj.input;
     expect([input.a.length, input.b.length, input.covA, input.covB]).toEqual([0, 0, null, null]);
     const t = adj.tests;
+    const r = g.value.report;
+    expect([r.transformed.length, r.residuals.length, r.distances.length, r.inFit.length, r.leaveOneOut?.length ?? 0]).toEqual([0, 0, 0, 0, 0]);
     expect([adj.residuals, adj.distances, adj.inFit, adj.redundancyNumbers, t.w, t.standardized, t.controlled, t.t3, t.t3Dof, t.rejected, t.mdb, t.mdb3, t.pValue, t.t3Criticals].map((x) => x.length)).toEqual(Array(14).fill(0));
   }
   return got!;

@@ -3,6 +3,7 @@
 // the state is saved through the guarded Persistence, the engine recomputes what changed, and the
 // sections redraw what depends on it.
 import { connectEngine, type EngineClient, type Progress } from '../engine/bridge';
+import type { ResultDetail } from '../engine/detail';
 import type { Result } from '../engine/pipeline';
 import { detectLang, isLang, langTag, translator, type Lang, type T } from '../i18n/i18n';
 import { decodeFile } from '../lib/decode';
@@ -37,6 +38,8 @@ export interface AppEnv {
   link?: string;
   /** Called after every computation. */
   onResult?: (result: Result) => void;
+  /** Called after every computation with its detail (the element's `result` event). */
+  onDetail?: (detail: ResultDetail | null) => void;
   /** false: the pipeline on the page thread even where a worker could run (tests, scripting). */
   worker?: boolean;
 }

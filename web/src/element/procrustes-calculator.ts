@@ -5,7 +5,7 @@
 import appCss from '../styles.css?inline';
 import embedCss from '../embed/embed.css?inline';
 import { App } from '../app/app';
-import { resultDetail, type ResultDetail } from './detail';
+import type { ResultDetail } from '../engine/detail';
 import { initialState } from './options';
 import { serveIfWorker } from '../engine/worker';
 
@@ -57,11 +57,9 @@ class ProcrustesCalculator extends HTMLElement {
       embedded: true,
       initial: () => initial.state,
       initialNotice: initial.error,
-      onResult: (r) => {
-        const solved = r.fit?.ok ? r.fit.value : null;
-        const pairing = r.pairing?.ok ? r.pairing.value : null;
-        this.#result = solved && pairing ? resultDetail(solved, pairing) : null;
-        this.dispatchEvent(new CustomEvent('result', { bubbles: true, composed: true, detail: this.#result }));
+      onDetail: (detail) => {
+        this.#result = detail;
+        this.dispatchEvent(new CustomEvent('result', { bubbles: true, composed: true, detail }));
       },
     });
   }

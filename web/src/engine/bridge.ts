@@ -4,6 +4,7 @@
 // going when a newer one is sent gives way at its next pause; Cancel ends the worker outright.
 import type { AppState } from '../state/state';
 import { Cancelled, type Control, type Stage } from './control';
+import { resultDetail, type ResultDetail } from './detail';
 import { exportText, type ExportKind } from './exports';
 import { createEngine, type Result } from './pipeline';
 import { elideTexts, merge, type Reply, type Request, type TextSlot } from './wire';
@@ -22,6 +23,8 @@ export interface EngineClient {
   run(state: AppState, onProgress: (p: Progress) => void, onPartial?: (r: Result) => void): Promise<Result | null>;
   /** An export of the last result delivered, built where it lives. */
   exportText(kind: ExportKind, meta: { tool: string; version: string; created: string }): Promise<string | null>;
+  /** The element's event detail of the last result delivered, built where it lives. */
+  detail(): Promise<ResultDetail | null>;
   /** Stops the run under way (the worker is ended and started afresh: its caches go). */
   cancel(): void;
 }
@@ -58,6 +61,9 @@ function pageEngine(reason: 'unsupported' | 'refused' | 'failed'): EngineClient 
     async exportText(kind, meta) {
       return last ? exportText(kind, last.state, last.result, meta) : null;
     },
+    async detail() {
+      return last ? resultDetail(last.result) : null;
+    },
     cancel() {
       latest++;
     },
@@ -79,6 +85,7 @@ function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineC
   let nextId = 0;
   const runs = new Map<number, Pending>();
   const exports = new Map<number, (text: string | null) => void>();
+  const details = new Map<number, (d: ResultDetail | null) => void>();
   let broken: EngineClient | null = null;
 
   const start = (w = make()) => {
@@ -96,35 +103,46 @@ function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineC
       runs.clear();
       for (const [, r] of exports) r(null);
       exports.clear();
+      for (const [, r] of details) r(null);
+      details.clear();
     });
   };
 
-  const receive = (m: Reply) => {
-    if (m.type === 'progress') runs.get(m.id)?.onProgress(m);
-    else if (m.type === 'export') {
-      exports.get(m.id)?.(m.text);
-      exports.delete(m.id);
-    } else if (m.type === 'result' && m.partial) {
-      last = merge(m, last);
-      runs.get(m.id)?.onPartial?.(last);
-    } else {
-      const p = runs.get(m.id);
-      runs.delete(m.id);
-      if (m.type === 'failed') {
-        p?.reject(new Error(m.message));
-        return;
-      }
-      last = merge(m, last);
-      p?.resolve(last);
+  /** Runs older than `id` that the worker gave up on end without a reply. */
+  const superseded = (id: number) => {
+    for (const [older, q] of runs) {
+      if (older >= id) continue;
+      q.resolve(null);
+      runs.delete(older);
     }
-    // Older runs the worker gave up on end without a reply.
-    if (m.type !== 'progress' && m.type !== 'export') {
-      for (const [id, q] of runs) {
-        if (id < m.id) {
-          q.resolve(null);
-          runs.delete(id);
+  };
+
+  const receive = (m: Reply) => {
+    switch (m.type) {
+      case 'progress':
+        runs.get(m.id)?.onProgress(m);
+        return;
+      case 'export':
+        exports.get(m.id)?.(m.text);
+        exports.delete(m.id);
+        return;
+      case 'detail':
+        details.get(m.id)?.(m.detail);
+        details.delete(m.id);
+        return;
+      case 'failed':
+        runs.get(m.id)?.reject(new Error(m.message));
+        runs.delete(m.id);
+        superseded(m.id);
+        return;
+      case 'result':
+        last = merge(m, last);
+        if (m.partial) runs.get(m.id)?.onPartial?.(last);
+        else {
+          runs.get(m.id)?.resolve(last);
+          runs.delete(m.id);
         }
-      }
+        superseded(m.id);
     }
   };
 
@@ -150,6 +168,14 @@ function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineC
         worker.postMessage({ type: 'export', id, kind, meta } satisfies Request);
       });
     },
+    detail() {
+      if (broken) return broken.detail();
+      const id = ++nextId;
+      return new Promise((resolve) => {
+        details.set(id, resolve);
+        worker.postMessage({ type: 'detail', id } satisfies Request);
+      });
+    },
     cancel() {
       if (broken) return broken.cancel();
       worker.terminate();
@@ -157,6 +183,8 @@ function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineC
       runs.clear();
       for (const [, r] of exports) r(null);
       exports.clear();
+      for (const [, r] of details) r(null);
+      details.clear();
       start();
     },
   };

@@ -1,6 +1,7 @@
 // The worker boundary's messages. Plain data only: the state (its long texts sent once), results
 // as changes against the last one sent (so the page keeps its objects, and its views, for every
 // stage that did not change), and the typed arrays moved rather than copied.
+import type { ResultDetail } from './detail';
 import type { ExportKind } from './exports';
 import type { Stage } from './control';
 import type { Result } from './pipeline';
@@ -12,12 +13,14 @@ export type TextSlot = `frame${number}` | 'others' | `external${number}`;
 
 export type Request =
   | { type: 'run'; id: number; state: AppState; kept: TextSlot[] }
-  | { type: 'export'; id: number; kind: ExportKind; meta: { tool: string; version: string; created: string } };
+  | { type: 'export'; id: number; kind: ExportKind; meta: { tool: string; version: string; created: string } }
+  | { type: 'detail'; id: number };
 
 export type Reply =
   | { type: 'progress'; id: number; stage: Stage; done: number; total: number }
   | { type: 'result'; id: number; changed: Partial<Result>; same: (keyof Result)[]; sameFrames: number[]; sameExternals: number[]; partial?: boolean }
   | { type: 'export'; id: number; text: string | null }
+  | { type: 'detail'; id: number; detail: ResultDetail | null }
   | { type: 'failed'; id: number; message: string };
 
 /** The state with each long text that the other side already has replaced by '' and named in `kept`. */
@@ -65,6 +68,15 @@ const ERROR_HOLDERS = ['fit', 'comparison', 'bars'] as const;
 /** Arrays of numbers, strings or booleans: nothing in them to encode. */
 const flat = (v: object) => Array.isArray(v) && (v.length === 0 || typeof v[0] !== 'object');
 
+/** `changed` with its errors as plain data. Only the fit (the adjustment's snooping error), the
+ * comparison and the scale-bar check hold errors as objects; the walk skips typed and flat
+ * arrays, so it stays off the columns. */
+export function encodeHolders(changed: Partial<Result>): Partial<Result> {
+  const out = { ...changed };
+  for (const key of ERROR_HOLDERS) if (out[key]) (out as Record<string, unknown>)[key] = encodeErrors(out[key]);
+  return out;
+}
+
 /** What changed since `last` (null: everything), as a reply. */
 export function diff(id: number, result: Result, last: Result | null): Extract<Reply, { type: 'result' }> {
   const changed: Partial<Result> = {};
@@ -77,10 +89,7 @@ export function diff(id: number, result: Result, last: Result | null): Extract<R
   const sameExternals = sameAt(last?.externals, result.externals);
   if (changed.frames) changed.frames = result.frames.map((f, i) => (sameFrames.includes(i) ? null : f));
   if (changed.externals) changed.externals = result.externals.map((f, i) => (sameExternals.includes(i) ? null : f));
-  // Only the fit (the adjustment's snooping error), the comparison and the scale-bar check hold
-  // errors as objects; the walk skips typed and flat arrays, so it stays off the columns.
-  for (const key of ERROR_HOLDERS) if (changed[key]) (changed as Record<string, unknown>)[key] = encodeErrors(changed[key]);
-  return { type: 'result', id, changed, same, sameFrames, sameExternals };
+  return { type: 'result', id, changed: encodeHolders(changed), same, sameFrames, sameExternals };
 }
 
 /** The page's side of diff: the new result, sharing every unchanged part with `last`. */

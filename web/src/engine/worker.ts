@@ -2,9 +2,10 @@
 // A run gives way at each pause of the pipeline; if a newer request arrived meanwhile, the run
 // stops there (its finished stages stay cached) and the newer one starts.
 import { Cancelled, type Control } from './control';
+import { resultDetail } from './detail';
 import { exportText } from './exports';
 import { createEngine, type Result } from './pipeline';
-import { buffers, diff, restoreTexts, type Reply, type Request, type TextSlot } from './wire';
+import { buffers, diff, encodeHolders, restoreTexts, type Reply, type Request, type TextSlot } from './wire';
 
 export interface Port {
   postMessage(message: Reply, transfer?: Transferable[]): void;
@@ -18,18 +19,23 @@ function yieldTask(): Promise<void> {
 
 const none = new Float64Array(0);
 
-/** Drops what the page does not show and cannot use: the adjustment's copy of its inputs and its
- * per-point arrays (the residual columns hold what the table shows; the exports, built here, use
- * the full result). At a million points they would be hundreds of megabytes to clone. */
+/** Drops what the page does not show and cannot use: the fit's and the adjustment's per-point
+ * arrays and the adjustment's copy of its inputs (the residual columns and the plots hold what
+ * the page shows; the exports and the element's detail are built here, from the full result).
+ * At a million points they would be hundreds of megabytes to clone. */
 function forPage(r: Result): Result {
+  const comparison = r.comparison && { ...r.comparison, methods: r.comparison.methods.map((m) => ({ ...m, residuals: none })) };
   const fit = r.fit;
-  if (!fit?.ok || !fit.value.rigorous) return r;
-  const rig = fit.value.rigorous;
+  if (!fit?.ok) return { ...r, comparison };
+  const closed = fit.value.report;
+  const solved = { ...fit.value, report: { ...closed, transformed: none, residuals: none, distances: none, leaveOneOut: closed.leaveOneOut && none, inFit: [] } };
+  if (!solved.rigorous) return { ...r, comparison, fit: { ok: true, value: solved } };
+  const rig = solved.rigorous;
   const adj = rig.report;
   const input = { ...adj.input, a: none, b: none, covA: null, covB: null };
   const tests = { ...adj.tests, w: none, standardized: none, controlled: [], t3: none, t3Dof: new Uint8Array(0), rejected: [], mdb: none, mdb3: none, pValue: none, t3Criticals: none };
   const report = { ...adj, residuals: none, distances: none, inFit: [], redundancyNumbers: none, tests, input };
-  return { ...r, fit: { ok: true, value: { ...fit.value, rigorous: { ...rig, report } } } };
+  return { ...r, comparison, fit: { ok: true, value: { ...solved, rigorous: { ...rig, report } } } };
 }
 
 /** Serves engine requests on `port` until the worker is terminated. */
@@ -47,7 +53,8 @@ export function serve(port: Port): void {
     // its buffers moved, so the engine's caches stay intact.
     const send = (result: Result, partial: boolean) => {
       const reply = diff(req.id, result, lastSent);
-      const changed = structuredClone(reply.changed.fit ? { ...reply.changed, fit: forPage({ ...result }).fit } : reply.changed);
+      const slim = forPage(result);
+      const changed = structuredClone(encodeHolders({ ...reply.changed, ...(reply.changed.fit ? { fit: slim.fit } : {}), ...(reply.changed.comparison ? { comparison: slim.comparison } : {}) }));
       lastSent = result;
       last = result;
       state = s;
@@ -81,6 +88,8 @@ export function serve(port: Port): void {
     } else if (req.type === 'export') {
       const text = last && state ? exportText(req.kind, state, last, req.meta) : null;
       port.postMessage({ type: 'export', id: req.id, text });
+    } else if (req.type === 'detail') {
+      port.postMessage({ type: 'detail', id: req.id, detail: last ? resultDetail(last) : null });
     }
   });
 }
