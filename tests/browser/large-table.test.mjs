@@ -1,10 +1,31 @@
 // 10⁵ common points opened with "Open file…" into both panes: the result appears, the residual
 // table (a virtual window) scrolls to its last row, and the page thread never froze: no long task
 // over 200 ms from opening the files to the last row (a generous bound that still catches a
-// freeze; the engine runs in a worker).
+// freeze; the engine runs in a worker). Then the end of the scroll range and a refit at the
+// bottom of the table.
+//
+// PROCRUSTES_SINGLE=/path/to/index.html runs it against another build of the single file (the
+// default is web/dist/single/index.html, as for every browser test).
 import assert from 'node:assert/strict';
+import { pathToFileURL } from 'node:url';
 import { after, before, test } from 'node:test';
-import { eventually, launch, newContext, openApp } from './helpers.mjs';
+import { eventually, launch, newContext, openApp as openSingle } from './helpers.mjs';
+
+const OTHER = process.env.PROCRUSTES_SINGLE;
+/** openApp, on the other build where one is named. */
+async function openApp(t, browser, options) {
+  if (!OTHER) return openSingle(t, browser, options);
+  const page = await options.context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e));
+  t.after(async () => {
+    await options.context.close();
+    if (errors.length) throw new Error(`uncaught page errors: ${errors.map((e) => e.message).join('; ')}`);
+  });
+  await page.goto(pathToFileURL(OTHER).href);
+  await page.getByTestId('points-a').waitFor();
+  return { context: options.context, page };
+}
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -99,6 +120,12 @@ test(`${N} common points from files: result, last table row, no long task over $
     assert.equal(await row.getAttribute('class'), 'excluded');
     assert.equal(await page.evaluate(() => document.activeElement?.dataset.focus), `in-fit:P${N}`);
   }, 10_000);
+
+  // The page measured its paint after the refit (procrustes:render, read by the bench).
+  const render = await page.evaluate(() => performance.getEntriesByName('procrustes:render').length);
+  assert.ok(render > 0, 'no procrustes:render measure after a result');
+  // The scroll range stays under every browser's limit.
+  assert.ok(await box.evaluate((el) => el.scrollHeight) < 10_100_000);
 
   // Let the last frames land, then judge the long tasks since the files were opened.
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
