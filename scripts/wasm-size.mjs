@@ -3,9 +3,9 @@ import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 
 // Raised from 64 KB when the rigorous adjustment and its statistics came in (67.5 KB measured),
-// and from 72 KB for large inputs (75.3 KB measured): the zero-copy fit and chunked leave-one-out
-// (+3 KB), and the fit's hot loops compiled at opt-level 3 in the adapter instead of "z" (+6 KB,
-// 6× faster at 10⁶ points; crates/procrustes/src/fit.rs). The budget that binds is the single
+// and from 72 KB for large inputs (76.4 KB measured): the zero-copy fit, chunked leave-one-out
+// and the duplicate check at any size (+4 KB), and the fit's hot loops compiled at opt-level 3 in
+// the adapter instead of "z" (+5 KB, 6× faster at 10⁶ points; crates/procrustes/src/fit.rs). The budget that binds is the single
 // HTML file's (scripts/size.mjs, 150 KB gzip), which inlines the wasm deflated.
 const BUDGET_GZIP = 78 * 1024;
 const path = new URL('../web/pkg/procrustes_wasm_bg.wasm', import.meta.url);

@@ -55,6 +55,7 @@ pub(crate) fn leave_one_out(
 const MAX_DUPLICATES: usize = 5;
 
 /// Pairs of used points with identical coordinates in one frame.
+#[inline]
 pub(crate) fn duplicates(points: &[[f64; 3]], frame: Frame, used: &[bool]) -> Vec<Warning> {
     // Adding 0.0 maps −0.0 to +0.0 so that the total order puts equal points side by side.
     let key = |i: usize| points[i].map(|c| c + 0.0);
@@ -85,7 +86,10 @@ const SORT_ALL: usize = 64;
 /// The used points whose coordinates (−0 read as +0) equal another used point's, in index order:
 /// all used points when they are few. Equal points stay side by side, in the same order, when
 /// the sort in [`duplicates`] sees only these, so the warnings are those of sorting them all.
-/// Expected O(n), by linear probing in a table of at least twice as many slots as points.
+/// Expected O(n), by linear probing in a table of at least twice as many slots as points; each
+/// slot keeps 32 bits of the hash beside the index, so a probe reads another point's coordinates
+/// only when those bits match (one cache miss a point rather than two).
+#[inline]
 fn repeated(points: &[[f64; 3]], used: &[bool]) -> Vec<usize> {
     let idx: Vec<usize> = (0..points.len()).filter(|&i| used[i]).collect();
     if idx.len() <= SORT_ALL {
@@ -94,7 +98,7 @@ fn repeated(points: &[[f64; 3]], used: &[bool]) -> Vec<usize> {
     let key = |i: usize| points[i].map(|c| c + 0.0);
     let slots = (2 * idx.len()).next_power_of_two();
     let mask = slots - 1;
-    let mut table = vec![usize::MAX; slots];
+    let mut table: Vec<(u32, usize)> = vec![(0, usize::MAX); slots];
     let mut twice = vec![false; points.len()];
     for &i in &idx {
         let k = key(i);
@@ -104,14 +108,15 @@ fn repeated(points: &[[f64; 3]], used: &[bool]) -> Vec<usize> {
             ^ bits[1].wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
             ^ bits[2].wrapping_mul(0x1656_67B1_9E37_79F9))
         .wrapping_mul(0xFF51_AFD7_ED55_8CCD);
+        let tag = h as u32;
         let mut slot = (h >> 32) as usize & mask;
         loop {
-            let j = table[slot];
+            let (t, j) = table[slot];
             if j == usize::MAX {
-                table[slot] = i;
+                table[slot] = (tag, i);
                 break;
             }
-            if key(j) == k {
+            if t == tag && key(j) == k {
                 twice[i] = true;
                 twice[j] = true;
                 break;

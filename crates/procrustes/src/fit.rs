@@ -203,6 +203,7 @@ impl FitState {
     /// O(n): a hash pass finds the repeated points and only those are sorted.
     ///
     /// Returns `None` when a list does not have `points()` entries.
+    #[inline]
     pub fn duplicates(
         &self,
         a: &[[f64; 3]],
