@@ -194,7 +194,8 @@ function figures(r: wasm.FitResult, model: Model): Figures {
 // `copy: true`) are Float64Array views on wasm memory. A view is valid until the object it points
 // into is freed, and until the wasm memory next grows: any wasm call that allocates may grow it
 // (a fit, a leave-one-out chunk, a new PointBuffer), and growth detaches the old buffer, whose
-// views then have length 0. Take views right before use; slice() what must outlive the object.
+// views then have length 0. Take views right before use; slice() what must outlive the object
+// or cross to another thread (a structured clone of a view copies all of wasm memory).
 // ---------------------------------------------------------------------------------------------
 
 const MAX_POINTS = 0xffff_ffff;
@@ -300,6 +301,10 @@ export class BufferFit {
  * is built from it when first read. `report.leaveOneOut` is null when the diagnostics are
  * deferred (`diagnosticsLimit` below the number of points; 0 always defers): compute them with
  * `leaveOneOut(handle, start, end)` by chunks and `duplicateWarnings(handle)`.
+ *
+ * Posting a report to another thread: pass `copy: true` (or `slice()` the view arrays) first.
+ * Structured cloning copies a view's whole buffer, here all of wasm memory, and wasm memory
+ * cannot be transferred.
  *
  * The caller frees the handle; the buffer stays the caller's.
  * @throws ProcrustesError as `fit` does (a NaN coordinate or weight names its point,
