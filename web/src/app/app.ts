@@ -355,6 +355,11 @@ export class App {
     this.paint();
     if (arrived) this.measurePaint(arrived);
     this.env.onResult?.(this.result);
+    if (this.env.onDetail) {
+      // Built where the full result lives (the worker); a newer run sends its own.
+      const detail = this.result.fit?.ok ? await this.engine.detail() : null;
+      if (run === this.computing) this.env.onDetail(detail);
+    }
   }
 
   /**
