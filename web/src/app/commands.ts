@@ -7,7 +7,7 @@ import { emptyState, type AppState } from '../state/state';
 import { copyText, download } from './dom';
 import { exampleState } from './example';
 import type { ExportKind } from '../engine/exports';
-import type { Failure } from '../state/outcome';
+import { failure, type Failure } from '../state/outcome';
 import type { Notice } from './view';
 
 export interface CommandEnv {
@@ -38,7 +38,7 @@ export const MAX_FILE_BYTES = 100_000_000;
 
 /** The refusal of a file past MAX_FILE_BYTES, or null. */
 export function tooLarge(file: Blob): Failure | null {
-  return file.size > MAX_FILE_BYTES ? { code: 'file_too_large', details: { size: (file.size / 1e6).toFixed(0), limit: MAX_FILE_BYTES / 1e6 } } : null;
+  return file.size > MAX_FILE_BYTES ? failure('file_too_large', { size: (file.size / 1e6).toFixed(0), limit: MAX_FILE_BYTES / 1e6 }).error : null;
 }
 
 const hasWork = (s: AppState) => s.frames.some((f) => f.text.trim() !== '');

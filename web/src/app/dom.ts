@@ -75,3 +75,29 @@ export function nextId(prefix: string): string {
   uid += 1;
   return `${prefix}-${uid}`;
 }
+
+/** Elements to fill when the page is printed, each once. */
+const printFills = new Map<Element, () => void>();
+let printWatched = false;
+
+function printing(): void {
+  for (const [el, fill] of printFills) {
+    printFills.delete(el);
+    if (el.isConnected) fill();
+  }
+}
+
+/** Runs `fill` for `el` when the page is printed (at once if it is being printed): for print-only
+ * content too large to build on every redraw. Elements gone from the page are dropped. */
+export function onPrint(el: Element, fill: () => void): void {
+  if (window.matchMedia?.('print').matches) {
+    fill();
+    return;
+  }
+  for (const old of printFills.keys()) if (!old.isConnected) printFills.delete(old);
+  printFills.set(el, fill);
+  if (printWatched) return;
+  printWatched = true;
+  window.addEventListener('beforeprint', printing);
+  window.matchMedia?.('print').addEventListener?.('change', (e) => e.matches && printing());
+}

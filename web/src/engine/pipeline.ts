@@ -471,11 +471,12 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
     // A large fit whose adjustment only adds the tests (no σ, nothing held): the closed form is
     // shown first, and the leave-one-out residuals and the tests follow.
     const early = !f.value.complete && !want;
-    let adj: { rig: Outcome<Rigorous>; report: FitReport } = { rig: failure('deferred'), report: closed };
+    // rig null: the adjustment is still to come.
+    let adj: { rig: Outcome<Rigorous> | null; report: FitReport } = { rig: null, report: closed };
     if (!early) {
       ctl.progress('adjust', 0, 1);
       adj = adjusted(a.value, b.value, p, model.value, closed, adjustKey(state));
-      if (!adj.rig.ok && want) {
+      if (adj.rig && !adj.rig.ok && want) {
         out.fit = adj.rig;
         sortTable(unfitted(p, excludedKey));
         return out;
@@ -484,11 +485,11 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
     const report = adj.report;
     // The closed form shown carries its leave-one-out residuals once they are in.
     const show = (complete: FitReport | null, rig: Rigorous | null) => {
-      out.rigorousError = early || adj.rig.ok ? null : adj.rig.error;
+      out.rigorousError = adj.rig && !adj.rig.ok ? adj.rig.error : null;
       out.fit = solved(report === closed ? (complete ?? closed) : report, rig, p, state.inputUnit, state.residualUnit, tolerance);
       if (out.fit.ok) sortTable(out.fit.value.residuals);
     };
-    const rigOf = () => (adj.rig.ok ? adj.rig.value : null);
+    const rigOf = () => (adj.rig?.ok ? adj.rig.value : null);
     show(f.value.complete, rigOf());
     await ctl.pause();
     ctl.progress('compare', 0, 1);

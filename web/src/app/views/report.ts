@@ -5,7 +5,7 @@ import type { FrameView } from '../../engine/pipeline';
 import { coordinateDecimals, unitSlug } from '../../lib/units';
 import type { MessageKey } from '../../i18n/i18n';
 import { frameLetter } from '../../state/state';
-import { data, h } from '../dom';
+import { append, data, h, onPrint } from '../dom';
 import type { Ctx, Section } from '../view';
 
 /** The held parameters as the printed report lists them, e.g. "εX = 0, εY = 0". */
@@ -49,9 +49,17 @@ function frameTable(c: Ctx, i: number, list: FrameView): HTMLElement {
   );
 }
 
+/** Points above which the appendix is built only when the page is printed: thousands of rows
+ * cost a redraw ~0.3 s for a section nobody sees on screen. */
+const APPENDIX_AT_ONCE = 500;
+
 function appendix(c: Ctx): HTMLElement {
-  const lists = c.result.frames.flatMap((f, i) => (f?.ok ? [frameTable(c, i, f.value)] : []));
-  return h('section', { class: 'appendix print-only', attrs: { 'data-testid': 'appendix' } }, h('h2', {}, c.t('report.appendix')), lists);
+  const section = h('section', { class: 'appendix print-only', attrs: { 'data-testid': 'appendix' } }, h('h2', {}, c.t('report.appendix')));
+  const fill = () => append(section, c.result.frames.map((f, i) => (f?.ok ? frameTable(c, i, f.value) : null)));
+  const rows = c.result.frames.reduce((n, f) => n + (f?.ok ? f.value.head.xyz.length / 3 : 0), 0);
+  if (rows <= APPENDIX_AT_ONCE) fill();
+  else onPrint(section, fill);
+  return section;
 }
 
 export const reportHeader: Section = {
