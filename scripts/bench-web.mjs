@@ -7,7 +7,10 @@
 // Needs web/pkg (`npm run build:wasm`). Builds web/bench/ with Vite into a temporary directory,
 // serves it on 127.0.0.1 and drives /usr/bin/chromium (or CHROMIUM_PATH) with playwright-core.
 //
-//   node scripts/bench-web.mjs [--sizes=1000,100000,1000000] [--rounds=9] [--native]
+//   node scripts/bench-web.mjs [--sizes=1000,100000,1000000] [--rounds=9] [--native] [--no-app]
+//
+// Then the calculator itself (scripts/bench-app.mjs): the built single file from file://, first
+// result, untick, longest page-thread task and peak memory per size (needs `npm run build`).
 //
 // --native also runs `cargo bench -p procrustes --bench fit -- fit_into/1000000` and prints its
 // median beside the wasm figure (the first run compiles the bench for a few minutes).
@@ -23,12 +26,15 @@ import { dirname, extname, join, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { build } from 'vite';
+import { appLines, appRows } from './bench-app.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const arg = (name, fallback) => process.argv.find((a) => a.startsWith(`--${name}=`))?.split('=')[1] ?? fallback;
 const SIZES = arg('sizes', '1000,100000,1000000').split(',').map(Number);
 const ROUNDS = Number(arg('rounds', '9'));
 const NATIVE = process.argv.includes('--native');
+/** --no-app leaves out the calculator's own rows (which need a build). */
+const APP = !process.argv.includes('--no-app');
 const CHUNK = 50_000;
 
 /** Repeats so that small sizes are timed over at least ~10 ms. */
@@ -42,6 +48,12 @@ const call = (page, what, n, ...args) =>
 
 /** The table's rows, each timed per size; `baseline: true` marks the one the ratios divide. */
 const ROWS = [
+  {
+    key: 'parse',
+    name: 'parse both lists (id,x,y,z CSV)',
+    rounds: (n) => (n >= 1e6 ? 3 : ROUNDS),
+    run: (page, n) => (n >= 1e5 ? page.evaluate(() => window.bench.parse()) : call(page, 'parse', n)),
+  },
   { key: 'baseline', name: 'pure-JS one-pass fit + residuals', baseline: true, run: (page, n) => call(page, 'baseline', n) },
   { key: 'zeroCopy', name: 'wasm fitBuffers (zero-copy, views)', run: (page, n) => call(page, 'zeroCopy', n) },
   { key: 'zeroCopyInFit', name: 'wasm fitBuffers + inFit boolean[]', run: (page, n) => call(page, 'zeroCopyInFit', n) },
@@ -99,10 +111,12 @@ async function main() {
     build: { outDir: out, emptyOutDir: true, target: 'es2022' },
   });
   const server = await serve(out);
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--no-first-run', '--js-flags=--expose-gc'],
-  });
+  const launch = () =>
+    chromium.launch({
+      executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+      args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--no-first-run', '--js-flags=--expose-gc'],
+    });
+  const browser = await launch();
   const results = {};
   const memory = {};
   try {
@@ -139,7 +153,7 @@ async function main() {
     const lines = [head];
     for (const row of ROWS) lines.push([`${row.name} (ms)`, ...SIZES.map((n) => ms(results[row.key][n]))]);
     const base = ROWS.find((r) => r.baseline).key;
-    for (const row of ROWS.filter((r) => !r.baseline && r.key !== 'loo')) {
+    for (const row of ROWS.filter((r) => !r.baseline && r.key !== 'loo' && r.key !== 'parse')) {
       lines.push([`baseline / ${row.key}`, ...SIZES.map((n) => `${(results[base][n] / results[row.key][n]).toFixed(2)}×`)]);
     }
     lines.push(['leave-one-out µs per point', ...SIZES.map((n) => ((1000 * results.loo[n]) / n).toFixed(2))]);
@@ -150,6 +164,15 @@ async function main() {
     const widths = head.map((_, c) => Math.max(...lines.map((l) => l[c].length)));
     console.log(`\n${version}, ${ROUNDS} rounds, medians\n`);
     for (const l of lines) console.log(l.map((cell, c) => (c === 0 ? cell.padEnd(widths[c]) : cell.padStart(widths[c]))).join('  '));
+    if (APP) {
+      await browser.close(); // its data set of 10⁶ pairs would weigh on the calculator's memory
+      const app = await appRows(launch, { sizes: SIZES, single: process.env.BENCH_SINGLE ?? join(root, 'web', 'dist', 'single', 'index.html') });
+      console.log(`\nThe calculator (web/dist/single/index.html from file://, Open file… with both lists):\n`);
+      const rows = [head, ...appLines(app, SIZES, ms)];
+      const w = head.map((_, c) => Math.max(...rows.map((l) => l[c].length)));
+      for (const l of rows.slice(1)) console.log(l.map((cell, c) => (c === 0 ? cell.padEnd(w[c]) : cell.padStart(w[c]))).join('  '));
+      console.log(`\npaper example, navigation to first result painted: ${ms(app.paper)} ms (median of 5)`);
+    }
     if (native !== null) {
       const wasm1e6 = results.zeroCopy[1e6];
       console.log(`\nnative fit_into at 1e6 (cargo bench): ${ms(native)} ms; wasm fitBuffers / native = ${wasm1e6 ? (wasm1e6 / native).toFixed(2) : '—'}×`);

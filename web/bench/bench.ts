@@ -1,5 +1,6 @@
 // The page side of `npm run bench:web` (scripts/bench-web.mjs drives it through `window.bench`):
 // one data set in JS arrays and in wasm memory, and one timed function per table row.
+import { parsePoints } from '../src/lib/parse';
 import { fit, fitBuffers, leaveOneOut, PointBuffer } from '../src/lib/solver';
 import { wasmMemory } from '../src/lib/wasm';
 import { jsFit } from './baseline.js';
@@ -8,6 +9,8 @@ interface Data {
   n: number;
   a: Float64Array;
   b: Float64Array;
+  /** The same points as CSV text, `id,x,y,z` with 4 decimals, as a tracker exports them. */
+  texts: [string, string];
   buffer: PointBuffer;
   residuals: Float64Array;
 }
@@ -35,6 +38,12 @@ function generate(n: number): { a: Float64Array; b: Float64Array } {
   return { a, b };
 }
 
+function csv(xyz: Float64Array): string {
+  const lines = ['id,x,y,z'];
+  for (let i = 0; i < xyz.length / 3; i++) lines.push(`P${i + 1},${xyz[3 * i].toFixed(4)},${xyz[3 * i + 1].toFixed(4)},${xyz[3 * i + 2].toFixed(4)}`);
+  return lines.join('\n') + '\n';
+}
+
 function timed(f: () => void): number {
   const t0 = performance.now();
   f();
@@ -47,7 +56,14 @@ const bench = {
     data?.buffer.free();
     data = null;
     const { a, b } = generate(n);
-    data = { n, a, b, buffer: PointBuffer.from(a, b), residuals: new Float64Array(3 * n) };
+    data = { n, a, b, texts: [csv(a), csv(b)], buffer: PointBuffer.from(a, b), residuals: new Float64Array(3 * n) };
+  },
+  /** parsePoints of both lists (the worker's parser, here on the page thread). */
+  parse(): number {
+    const d = data!;
+    return timed(() => {
+      for (const text of d.texts) if (parsePoints(text).count !== d.n) throw new Error('parse');
+    });
   },
   /** The pure-JS one-pass fit and residual pass. */
   baseline(): number {

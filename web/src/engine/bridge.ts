@@ -97,7 +97,8 @@ function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineC
     // request to the page thread.
     worker.addEventListener('error', (e) => {
       e.preventDefault();
-      console.warn('procrustes: the engine worker failed; computing on the page thread.', e.message);
+      // A policy refusing the worker lands here too: Chromium does not throw from `new Worker`.
+      console.warn('procrustes: the engine worker could not run; computing on the page thread.', e.message ?? '');
       const page = (broken ??= fallback());
       for (const [, p] of runs) page.run(p.state, p.onProgress, p.onPartial).then(p.resolve, p.reject);
       runs.clear();
@@ -208,7 +209,8 @@ export function connectEngine(options: { worker?: boolean } = {}): EngineClient 
     // A classic worker: Chromium refuses module workers from blob: URLs of a file:// page, and
     // the bundle is self-contained (no import, no import.meta), so it runs as either.
     const make = () => new Worker(url, { name: 'procrustes-engine' });
-    // A policy without blob: in worker-src refuses the worker at once (SecurityError).
+    // Some browsers refuse a worker their policy forbids at once (SecurityError), Chromium with an
+    // error event later: both fall back to the page thread.
     return workerEngine(make, make(), () => pageEngine('failed'));
   } catch {
     return pageEngine('refused');

@@ -80,6 +80,8 @@ function output(c: Ctx): HTMLElement {
   // External results that could not be read, by name, and methods that failed or lack points.
   const unread = state.externals.flatMap((e, i) => {
     const p = result.externals[i];
+    // A result just added: the engine's answer for it is on its way.
+    if (p === undefined) return [];
     if (p === null) return [h('li', {}, t('compare.emptyExternal', { name: e.name }))];
     return p.ok ? [] : [h('li', { class: 'error' }, t('compare.failed', { name: e.name, message: errorText(t, p.error) }))];
   });

@@ -153,7 +153,7 @@ function fillRow(tr: HTMLTableRowElement, c: Ctx, r: Residuals, i: number, p: nu
   tr.setAttribute('aria-rowindex', String(p + 2));
   const cells = tr.children;
   cell(cells[0], String(i + 1));
-  cell(cells[1], id, 'id');
+  cell(cells[1], id, null, 'id');
   cell(cells[2], signed(r.dx[i], dec));
   cell(cells[3], signed(r.dy[i], dec));
   cell(cells[4], signed(r.dz[i], dec));
