@@ -1,4 +1,6 @@
 // Entry point of the calculator page.
+// First: starts the engine's worker while the rest of the script loads.
+import './engine/boot';
 import './styles.css';
 import { serveIfWorker } from './engine/worker';
 import { App } from './app/app';

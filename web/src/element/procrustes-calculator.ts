@@ -2,6 +2,8 @@
 // Options come from attributes and the points from a child <script type="application/json"> or
 // the a-points / b-points attributes (see options.ts); each computation dispatches `result`.
 // Styles are adopted sheets, so a strict CSP needs no 'unsafe-inline'.
+// First: starts the engine's worker while the rest of the script loads.
+import '../engine/boot';
 import appCss from '../styles.css?inline';
 import embedCss from '../embed/embed.css?inline';
 import { App } from '../app/app';

@@ -3,6 +3,7 @@
 // the page thread where the host forbids workers. The latest request wins: an older run still
 // going when a newer one is sent gives way at its next pause; Cancel ends the worker outright.
 import type { AppState } from '../state/state';
+import { takeEarlyWorker, workerMaker } from './boot';
 import { Cancelled, type Control, type Stage } from './control';
 import { resultDetail, type ResultDetail } from './detail';
 import { exportText, type ExportKind } from './exports';
@@ -192,26 +193,15 @@ function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineC
   return client;
 }
 
-declare const __procrustesBundle: (() => void) | undefined;
-
-/** The calculator's own script, when the build wrapped it so (see vite.config.ts). */
-function ownSource(): string | null {
-  return typeof __procrustesBundle === 'function' ? `(${__procrustesBundle.toString()})();\n` : null;
-}
-
 /** The engine: in a worker when the build and the host allow one, on the page thread otherwise. */
 export function connectEngine(options: { worker?: boolean } = {}): EngineClient {
-  const source = options.worker === false ? null : ownSource();
-  if (source === null || typeof Worker === 'undefined' || typeof Blob === 'undefined') return pageEngine('unsupported');
-  let url: string;
+  if (options.worker === false) return pageEngine('unsupported');
   try {
-    url = URL.createObjectURL(new Blob([source], { type: 'text/javascript' }));
-    // A classic worker: Chromium refuses module workers from blob: URLs of a file:// page, and
-    // the bundle is self-contained (no import, no import.meta), so it runs as either.
-    const make = () => new Worker(url, { name: 'procrustes-engine' });
+    const make = workerMaker();
+    if (make === null) return pageEngine('unsupported');
     // Some browsers refuse a worker their policy forbids at once (SecurityError), Chromium with an
     // error event later: both fall back to the page thread.
-    return workerEngine(make, make(), () => pageEngine('failed'));
+    return workerEngine(make, takeEarlyWorker() ?? make(), () => pageEngine('failed'));
   } catch {
     return pageEngine('refused');
   }

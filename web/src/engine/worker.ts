@@ -2,6 +2,7 @@
 // A run gives way at each pause of the pipeline; if a newer request arrived meanwhile, the run
 // stops there (its finished stages stay cached) and the newer one starts.
 import { Cancelled, type Control } from './control';
+import { ensureWasm } from '../lib/wasm';
 import { resultDetail } from './detail';
 import { exportText } from './exports';
 import { createEngine, type Result } from './pipeline';
@@ -100,5 +101,7 @@ export function serveIfWorker(): boolean {
   const scope = globalThis as unknown as { document?: unknown; postMessage?: unknown; addEventListener?: unknown };
   if (scope.document !== undefined || typeof scope.postMessage !== 'function' || typeof scope.addEventListener !== 'function') return false;
   serve(globalThis as unknown as Port);
+  // The wasm is decoded and compiled now, while the page builds itself, not on the first request.
+  setTimeout(ensureWasm, 0);
   return true;
 }

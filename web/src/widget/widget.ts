@@ -2,6 +2,8 @@
 // re-read on every hashchange, and nothing stored. No fragment shows the paper's example; a
 // fragment that cannot be read says why and changes nothing. ?lang=zh|en picks the language.
 // The widget owns its document, so it sets the document's language and title as the page does.
+// First: starts the engine's worker while the rest of the script loads.
+import '../engine/boot';
 import '../styles.css';
 import '../embed/embed.css';
 import { serveIfWorker } from '../engine/worker';
