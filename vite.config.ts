@@ -26,7 +26,7 @@ export default defineConfig(({ mode }) => {
     define: { __APP_VERSION__: JSON.stringify(version) },
     root: 'web',
     base: './',
-    assetsInclude: ['**/*.wasm', '**/*.deflate'],
+    assetsInclude: ['**/*.wasm'],
     plugins: single ? [selfWorker, viteSingleFile({ removeViteModuleLoader: true })] : [selfWorker],
     build: {
       outDir: single ? 'dist/single' : 'dist/app',

@@ -4,7 +4,7 @@
 //   node examples/fit-csv.mjs A.csv B.csv [similarity|rigid] [--fixed-scale S] [--exclude ID,ID...]
 // Exit codes: 0 done, 1 the input cannot be fitted (the message says why), 2 wrong arguments.
 import { readFileSync } from 'node:fs';
-import { coordinates, decodeFile, fit, pairPoints, parseNumber, parsePoints, ProcrustesError, warningMessage } from '../web/dist/lib/procrustes.js';
+import { coordinates, decodeFile, fit, pairPoints, parseNumber, parsePoints, ProcrustesError, unpack, warningMessage } from '../web/dist/lib/procrustes.js';
 
 const USAGE = 'usage: node examples/fit-csv.mjs A.csv B.csv [similarity|rigid] [--fixed-scale S] [--exclude ID,ID...]';
 
@@ -65,21 +65,21 @@ const [a, b] = files.map(readPoints);
 
 try {
   const pairing = pairPoints(a, b);
-  const ids = pairing.pairs.map((p) => p.id);
+  const ids = unpack(pairing.ids);
   const unknown = exclude.filter((id) => !ids.includes(id));
   if (unknown.length > 0) fail(`error: --exclude: no common point has the ID ${unknown.join(', ')}`, 2);
   const weights = ids.map((id) => (exclude.includes(id) ? 0 : 1));
   const r = fit(
-    coordinates(a, pairing.pairs.map((p) => p.a)),
-    coordinates(b, pairing.pairs.map((p) => p.b)),
+    coordinates(a, pairing.a),
+    coordinates(b, pairing.b),
     { model, weights },
   );
   const t = r.transform;
   const residuals = Object.fromEntries(
-    pairing.pairs.map((p, i) => {
+    ids.map((id, i) => {
       const [dx, dy, dz] = r.residuals.subarray(3 * i, 3 * i + 3);
       const loo = r.leaveOneOut?.[i] ?? null;
-      return [p.id, { dx, dy, dz, d: r.distances[i], inFit: r.inFit[i], leaveOneOut: Number.isFinite(loo) ? loo : null }];
+      return [id, { dx, dy, dz, d: r.distances[i], inFit: r.inFit[i], leaveOneOut: Number.isFinite(loo) ? loo : null }];
     }),
   );
   const note = (n) => ({ ...n, message: warningMessage(n.code, n.details) });
@@ -91,8 +91,8 @@ try {
     sigma: r.sigma,
     statistics: { ...worst(r.used), redundancy: r.redundancy, sigma0: r.sigma0 },
     excluded: exclude,
-    onlyA: pairing.onlyA,
-    onlyB: pairing.onlyB.map((p) => p.id),
+    onlyA: unpack(pairing.onlyA),
+    onlyB: unpack(pairing.onlyB.ids),
     notes: { a: a.notes.map(note), b: b.notes.map(note) },
     warnings: r.warnings,
     residuals,

@@ -106,7 +106,7 @@ async function main() {
     root: join(root, 'web', 'bench'),
     base: './',
     logLevel: 'warn',
-    assetsInclude: ['**/*.wasm', '**/*.deflate'],
+    assetsInclude: ['**/*.wasm'],
     define: { __APP_VERSION__: '"bench"' },
     build: { outDir: out, emptyOutDir: true, target: 'es2022' },
   });

@@ -38,6 +38,16 @@ function ensureRust() {
   }
 }
 
+/** The wasm is inlined LZMA-compressed (scripts/wasm-lzma.mjs): xz, or else Python's lzma. */
+function ensureLzma() {
+  if (output('xz', ['--version']) || output('python3', ['-c', 'import lzma']) !== null) return;
+  if (process.getuid?.() !== 0 || !output('apt-get', ['--version'])) {
+    console.error('setup: neither xz nor python3 is there to compress the wasm; install xz-utils.');
+    process.exit(1);
+  }
+  run('apt-get', ['install', '-y', '--no-install-recommends', 'xz-utils'], 'xz for the inlined wasm');
+}
+
 function ensureNodeModules() {
   const marker = join(root, 'node_modules', '.package-lock.json');
   const lock = join(root, 'package-lock.json');
@@ -61,6 +71,7 @@ function ensureChromium() {
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   ensureRust();
+  ensureLzma();
   ensureNodeModules();
   if (process.argv.includes('--browser')) ensureChromium();
   console.log('setup: ready');

@@ -6,7 +6,7 @@ import { gzipSync } from 'node:zlib';
 // and from 72 KB for large inputs (76.4 KB measured): the zero-copy fit, chunked leave-one-out
 // and the duplicate check at any size (+4 KB), and the fit's hot loops compiled at opt-level 3 in
 // the adapter instead of "z" (+5 KB, 6× faster at 10⁶ points; crates/procrustes/src/fit.rs). The budget that binds is the single
-// HTML file's (scripts/size.mjs, 150 KB gzip), which inlines the wasm LZMA-compressed (scripts/wasm-deflate.mjs).
+// HTML file's (scripts/size.mjs, 150 KB gzip), which inlines the wasm LZMA-compressed (scripts/wasm-lzma.mjs).
 const BUDGET_GZIP = 78 * 1024;
 const path = new URL('../web/pkg/procrustes_wasm_bg.wasm', import.meta.url);
 const bytes = readFileSync(path);

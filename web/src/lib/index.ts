@@ -21,8 +21,11 @@ export { csvCell, csvRow, pointsCsv } from './csv';
 export { parseBars } from './bars';
 
 /** Pairs two parsed lists by ID (both have IDs) or by row order, and the flat coordinates of
- * chosen points: `coordinates(list, pairing.pairs.map((p) => p.a))`. */
+ * chosen points: `coordinates(a, pairing.a)`. */
 export { pairPoints, coordinates } from './pairing';
+
+/** The pairing's IDs are packed (one string and the end of each): `packedAt(pairing.ids, i)`. */
+export { pack, packedAt, packedCount, unpack } from './packed';
 
 /** The solver: `fit(a, b, { model, weights, diagnosticsLimit })` fits a = S·R·b + T; the others
  * carry points through a transform, invert it, give all its forms, and score foreign results. */

@@ -1,5 +1,5 @@
 // Loads the solver's wasm, inlined at build time so the page and the package need no network
-// and work from file://. It is inlined LZMA-compressed (scripts/wasm-deflate.mjs: base64 of raw
+// and work from file://. It is inlined LZMA-compressed (scripts/wasm-lzma.mjs: base64 of raw
 // wasm compresses badly under the page's gzip, and LZMA is 19% smaller than DEFLATE on this
 // wasm), decoded by the small decoder below and compiled synchronously on first use: the module
 // is far below the browsers' limit for main-thread compilation.
@@ -20,7 +20,7 @@ function decodeBase64(b64: string): Uint8Array {
 
 /**
  * Decodes an `.lzma` ("LZMA alone") stream whose header holds the decoded size, as
- * scripts/wasm-deflate.mjs writes it: a direct transcription of the LZMA SDK's reference decoder
+ * scripts/wasm-lzma.mjs writes it: a direct transcription of the LZMA SDK's reference decoder
  * (LzmaSpec.cpp), with the output buffer as the dictionary. The input is the build's own, so it
  * is not checked beyond what decoding needs.
  */

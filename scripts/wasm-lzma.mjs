@@ -30,9 +30,9 @@ function compress() {
 }
 
 const packed = Buffer.from(compress());
-if (packed.length < 13 || packed[0] !== 3) throw new Error('wasm-deflate: not an LZMA stream with lc=3, lp=0, pb=0');
+if (packed.length < 13 || packed[0] !== 3) throw new Error('wasm-lzma: not an LZMA stream with lc=3, lp=0, pb=0');
 packed.writeBigUInt64LE(BigInt(wasm.length), 5);
 const out = (name, text) => writeFileSync(new URL(`../web/pkg/${name}`, import.meta.url), text);
 out('procrustes_wasm_lzma.js', `export default ${JSON.stringify(packed.toString('base64'))};\n`);
-out('procrustes_wasm_lzma.d.ts', '/** The release wasm, LZMA-compressed, in base64 (scripts/wasm-deflate.mjs). */\ndeclare const lzmaBase64: string;\nexport default lzmaBase64;\n');
+out('procrustes_wasm_lzma.d.ts', '/** The release wasm, LZMA-compressed, in base64 (scripts/wasm-lzma.mjs). */\ndeclare const lzmaBase64: string;\nexport default lzmaBase64;\n');
 console.log(`wasm: ${(packed.length / 1024).toFixed(1)} KB LZMA for inlining`);

@@ -1,0 +1,41 @@
+// The wasm's LZMA decoder (web/src/lib/wasm.ts) against the build's own stream and xz(1) or
+// Python's lzma as the reference encoder: what it decodes is the wasm, byte for byte, and other
+// data round-trips too.
+import { execFileSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import lzmaBase64 from '../pkg/procrustes_wasm_lzma.js';
+import { unlzma } from '../src/lib/wasm';
+
+/** An ".lzma" stream of `data` with the decoded size in its header, as scripts/wasm-lzma.mjs writes. */
+function compress(data: Uint8Array): Uint8Array {
+  const py =
+    'import lzma,sys;d=sys.stdin.buffer.read();sys.stdout.buffer.write(lzma.compress(d,format=lzma.FORMAT_ALONE,' +
+    'filters=[{"id":lzma.FILTER_LZMA1,"preset":6,"lc":3,"lp":0,"pb":0}]))';
+  let raw: Buffer;
+  try {
+    raw = execFileSync('xz', ['--format=lzma', '--lzma1=preset=6,lc=3,lp=0,pb=0', '--stdout'], { input: data });
+  } catch {
+    raw = execFileSync('python3', ['-c', py], { input: data });
+  }
+  const out = new Uint8Array(raw);
+  new DataView(out.buffer).setUint32(5, data.length, true);
+  new DataView(out.buffer).setUint32(9, 0, true);
+  return out;
+}
+
+describe('unlzma', () => {
+  it('decodes the inlined stream to the built wasm, byte for byte', () => {
+    const wasm = new Uint8Array(readFileSync(new URL('../pkg/procrustes_wasm_bg.wasm', import.meta.url)));
+    const decoded = unlzma(new Uint8Array(Buffer.from(lzmaBase64, 'base64')));
+    expect(decoded.length).toBe(wasm.length);
+    expect(Buffer.compare(Buffer.from(decoded), Buffer.from(wasm))).toBe(0);
+  });
+
+  it('round-trips text, runs, random bytes and the empty input', () => {
+    let seed = 7;
+    const random = Uint8Array.from({ length: 50_000 }, () => ((seed = (seed * 16807) % 2147483647) & 0xff));
+    const cases = [new TextEncoder().encode('P1,1.5,2.5,3.5\n'.repeat(2000)), new Uint8Array(30_000).fill(42), random, new Uint8Array(0)];
+    for (const data of cases) expect(Buffer.compare(Buffer.from(unlzma(compress(data))), Buffer.from(data))).toBe(0);
+  });
+});
