@@ -7,6 +7,9 @@
 // PROCRUSTES_SINGLE=/path/to/index.html runs it against another build of the single file (the
 // default is web/dist/single/index.html, as for every browser test).
 import assert from 'node:assert/strict';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { after, before, test } from 'node:test';
 import { eventually, launch, newContext, openApp as openSingle } from './helpers.mjs';
@@ -79,10 +82,18 @@ test(`${N} common points from files: result, last table row, no long task over $
   });
   const { page } = await openApp(t, browser, { context });
   assert.notEqual(await page.evaluate(() => window.__longTasks), null, 'this Chromium reports no long tasks');
-  const [a, b] = lists(N);
+  // Files on disk, as a user opens them: a buffer would be turned into a File by the test
+  // harness's own script on the page thread, a long task of its own.
+  const dir = mkdtempSync(join(tmpdir(), 'large-table-'));
+  t.after(() => rmSync(dir, { recursive: true, force: true }));
+  const paths = lists(N).map((text, i) => {
+    const path = join(dir, `${'ab'[i]}.csv`);
+    writeFileSync(path, text);
+    return path;
+  });
   const from = await page.evaluate(() => performance.now());
-  await page.getByTestId('file-a').setInputFiles({ name: 'a.csv', mimeType: 'text/csv', buffer: Buffer.from(a) });
-  await page.getByTestId('file-b').setInputFiles({ name: 'b.csv', mimeType: 'text/csv', buffer: Buffer.from(b) });
+  await page.getByTestId('file-a').setInputFiles(paths[0]);
+  await page.getByTestId('file-b').setInputFiles(paths[1]);
 
   // The result: the statistics count every point, and the table lists the first rows.
   await eventually(async () => {

@@ -2,7 +2,7 @@
 // localStorage, share links over stored work, unreadable copies, reloads. The rule under test:
 // no storage problem and no second tab ever loses the user's text.
 import { describe, expect, it } from 'vitest';
-import { guardedStorage, KEYS, Persistence, type StorageLike } from '../src/state/persistence';
+import { guardedStorage, KEYS, MAX_STORED_CHARS, Persistence, type StorageLike } from '../src/state/persistence';
 import { readSession } from '../src/state/session';
 import { emptyState, emptyUncertainty, type AppState } from '../src/state/state';
 
@@ -149,6 +149,33 @@ describe('one tab', () => {
     for (let i = 0; i < 5; i++) expect(p.save(withText(`P${i},1,2,3`))).toEqual({ kind: 'saved' });
     expect(stored(local, KEYS.main)).toEqual(withText('P4,1,2,3'));
     expect(tabKeys(local)).toEqual([]);
+  });
+
+  it('leaves the stored copy byte for byte as it was when the state is the one it holds', () => {
+    const local = new MapStorage();
+    const p = new Persistence({ local, session: new MapStorage(), now: clock() });
+    p.load();
+    p.save(X);
+    const before = local.getItem(KEYS.main);
+    expect(p.save(X)).toEqual({ kind: 'saved' });
+    expect(local.getItem(KEYS.main)).toBe(before);
+    // A change is written, with its own time.
+    p.save(Y);
+    expect(local.getItem(KEYS.main)).not.toBe(before);
+    expect(stored(local, KEYS.main)).toEqual(Y);
+  });
+
+  it('does not even try to store texts past MAX_STORED_CHARS, and says how large they are', () => {
+    const local = new MapStorage();
+    const p = new Persistence({ local, session: new MapStorage(), now: clock() });
+    p.load();
+    p.save(X);
+    const huge = withText('P1,1,2,3\n'.repeat(MAX_STORED_CHARS / 9 + 1));
+    const status = p.save(huge);
+    expect(status).toMatchObject({ kind: 'failed', chars: huge.frames[0].text.length });
+    // The stored copy is the last that fitted, marked stale for the next load.
+    expect(stored(local, KEYS.main)).toEqual(X);
+    expect(new Persistence({ local, session: new MapStorage() }).load().notice?.kind).toBe('stale');
   });
 });
 

@@ -25,15 +25,20 @@ export function workerMaker(): WorkerMaker | null {
   return () => new Worker(own, { name: 'procrustes-engine' });
 }
 
-/** The worker started early, once: the first calculator takes it, the others make their own. */
-export function takeEarlyWorker(): Worker | null {
-  const w = early;
+/** The worker started early, once: the first calculator takes it, the others make their own.
+ * 'refused' when it failed before anyone listened (a policy refusing workers): that calculator
+ * then computes on the page thread without trying again. */
+export function takeEarlyWorker(): Worker | 'refused' | null {
+  const w = failed ? 'refused' : early;
   early = null;
+  failed = false;
   return w;
 }
 
+let failed = false;
 try {
   early = workerMaker()?.() ?? null;
+  early?.addEventListener('error', () => (failed = true));
 } catch {
-  // Refused by the host's policy: connectEngine finds out again and says so.
+  // Refused by the host's policy at once: connectEngine finds out again and says so.
 }

@@ -201,7 +201,9 @@ export function connectEngine(options: { worker?: boolean } = {}): EngineClient 
     if (make === null) return pageEngine('unsupported');
     // Some browsers refuse a worker their policy forbids at once (SecurityError), Chromium with an
     // error event later: both fall back to the page thread.
-    return workerEngine(make, takeEarlyWorker() ?? make(), () => pageEngine('failed'));
+    const early = takeEarlyWorker();
+    if (early === 'refused') return pageEngine('failed');
+    return workerEngine(make, early ?? make(), () => pageEngine('failed'));
   } catch {
     return pageEngine('refused');
   }

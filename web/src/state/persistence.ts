@@ -34,6 +34,9 @@ export type DetachReason = 'other-tab' | 'link';
  * storage quota is smaller (5–10 MB). */
 export const MAX_STORED_CHARS = 2_000_000;
 
+/** A session file's text without its time of saving. */
+const withoutTime = (session: string) => session.replace(/"savedAt": "[^"]*"/, '');
+
 function textChars(s: AppState): number {
   return s.frames.reduce((n, f) => n + f.text.length, 0) + s.otherPoints.length + s.externals.reduce((n, e) => n + e.text.length, 0) + s.bars.text.length;
 }
@@ -161,6 +164,9 @@ export class Persistence {
     }
     const meta = readMeta(this.get(KEYS.meta));
     if (meta && meta.seq !== this.seq) return this.detach('other-tab', state);
+    // The stored copy holds this very state (just restored, or an edit undone): rewriting it would
+    // change only its time, and the user's stored work stays byte for byte as it was.
+    if (this.mainText !== null && withoutTime(this.mainText) === withoutTime(text)) return this.saved();
     return this.writeMain(text, false);
   }
 
@@ -230,6 +236,10 @@ export class Persistence {
     }
     this.seq = meta.seq;
     this.mainText = text;
+    return this.saved();
+  }
+
+  private saved(): PersistStatus {
     this.remove(KEYS.stale);
     this.sessionRemove(KEYS.stale);
     this.status = { kind: 'saved' };
