@@ -31,6 +31,10 @@ export { pack, packedAt, packedCount, unpack } from './packed';
  * carry points through a transform, invert it, give all its forms, and score foreign results. */
 export { fit, applyTransform, invert, describeTransform, score, DEFAULT_DIAGNOSTICS_LIMIT } from './solver';
 
+/** Fits of coordinates kept in wasm memory (no copy in, results as views), and leave-one-out
+ * residuals and the duplicate check of such a fit by ranges: for a million points. */
+export { PointBuffer, BufferFit, fitBuffers, leaveOneOut, duplicateWarnings } from './solver';
+
 /** The rigorous adjustment (Gauss–Helmert) with per-point covariances in A and B, held
  * parameters and a centre for the translation, its tests (global, w, 3-D, MDB) and data snooping;
  * `transformWithCovariance` carries other points into A with their covariance. The covariance
@@ -50,7 +54,7 @@ export { compareMethods } from './compare';
 export { checkBars } from './scale-bars';
 
 /** Data shapes of the solver: options, reports, statistics, transforms. */
-export type { FitOptions, FitReport, Model, ScoreReport, Sigma, Statistics, TransformParams, TransformReport, Warning } from './types';
+export type { BufferFitOptions, FitOptions, FitReport, Model, ScoreReport, Sigma, Statistics, TransformParams, TransformReport, Warning } from './types';
 /** Data shapes of the adjustment: options, report, tests, snooping steps, instrument model. */
 export type { AdjustInput, AdjustOptions, AdjustReport, Centre, GlobalTest, InstrumentModel, PointTests, SnoopStep, TestOptions } from './adjust';
 /** A parsed point list, as columns. */
