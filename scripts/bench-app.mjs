@@ -100,6 +100,13 @@ export async function appRows(launch, { sizes, single }) {
       await page.close();
     }
     await browser.close();
+    // The renderer of a fresh browser with the paper's example: the baseline the sizes add to.
+    const base = await launch();
+    const basePage = await base.newPage();
+    await basePage.goto(url);
+    await settled(basePage, 9);
+    out.paperMemory = rendererPeak(process.pid);
+    await base.close();
     out.paper = paper.sort((x, y) => x - y)[2];
 
     for (const n of sizes) {
@@ -114,6 +121,8 @@ export async function appRows(launch, { sizes, single }) {
       await page.getByTestId('file-a').setInputFiles(fa);
       await page.getByTestId('file-b').setInputFiles(fb);
       await page.waitForFunction((k) => /\/\s*(\d+)/.exec(document.querySelector('[data-testid=stat-n]')?.textContent ?? '')?.[1] === String(k), n, { timeout: 600_000, polling: 20 });
+      // The measure is recorded just after the paint that shows the count.
+      await page.waitForFunction((k) => performance.getEntriesByName('procrustes:render').length > k, before, { timeout: 60_000, polling: 20 });
       const first = (await renders(page)).slice(before).find(() => true);
       await settled(page, n);
       const all = (await renders(page)).slice(before);
@@ -160,6 +169,7 @@ export function appLines(r, sizes, ms) {
     ['calculator: untick, page render (ms, median of 5)', ...sizes.map((n) => ms(r[n].untickRender))],
     ['calculator: untick, click to result painted (ms)', ...sizes.map((n) => ms(r[n].untickTotal))],
     ['calculator: longest page-thread task (ms)', ...sizes.map((n) => ms(r[n].longest))],
-    ['calculator: peak memory, page + worker (MB)', ...sizes.map((n) => r[n].memory.toFixed(0))],
+    ['calculator: peak memory, page + worker (MB, renderer VmHWM)', ...sizes.map((n) => r[n].memory.toFixed(0))],
+    ['  over the paper example\'s page (MB)', ...sizes.map((n) => (r[n].memory - r.paperMemory).toFixed(0))],
   ];
 }

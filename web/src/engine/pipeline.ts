@@ -227,6 +227,10 @@ function drain<T>(steps: Generator<unknown, T, void>): T {
 /** Most points whose leave-one-out residuals the fit computes at once (about 1–2 µs a point);
  * above, the first result is shown without them and they follow in chunks, with progress. */
 export const LOO_AT_ONCE = 20_000;
+/** Most common points for which the adjustment runs for its tests alone (no σ, nothing held):
+ * it costs about 25 µs and 600 bytes of wasm memory a point (27 s and 570 MB at 10⁶), where the
+ * closed form takes 0.1 µs. Above, it runs when asked for: σ stated, a parameter held, snooping. */
+export const TESTS_AT_ONCE = 100_000;
 const LOO_CHUNK = 50_000;
 
 /** A closed-form fit and, while its leave-one-out residuals are still to come, the wasm state
@@ -471,6 +475,7 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
     // A large fit whose adjustment only adds the tests (no σ, nothing held): the closed form is
     // shown first, and the leave-one-out residuals and the tests follow.
     const early = !f.value.complete && !want;
+    const skipTests = !want && p.count > TESTS_AT_ONCE;
     // rig null: the adjustment is still to come.
     let adj: { rig: Outcome<Rigorous> | null; report: FitReport } = { rig: null, report: closed };
     if (!early) {
@@ -485,7 +490,7 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
     const report = adj.report;
     // The closed form shown carries its leave-one-out residuals once they are in.
     const show = (complete: FitReport | null, rig: Rigorous | null) => {
-      out.rigorousError = adj.rig && !adj.rig.ok ? adj.rig.error : null;
+      out.rigorousError = adj.rig && !adj.rig.ok ? adj.rig.error : skipTests ? failure('tests_skipped', { points: p.count, limit: TESTS_AT_ONCE }).error : null;
       out.fit = solved(report === closed ? (complete ?? closed) : report, rig, p, state.inputUnit, state.residualUnit, tolerance);
       if (out.fit.ok) sortTable(out.fit.value.residuals);
     };
@@ -507,7 +512,7 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
     if (f.value.complete) return out;
     ctl.partial({ ...out });
     const complete = await completeFit(f.value, ctl);
-    if (early) {
+    if (early && !skipTests) {
       ctl.progress('adjust', 0, 1);
       await ctl.pause();
       adj = adjusted(a.value, b.value, p, model.value, closed, adjustKey(state));

@@ -363,6 +363,7 @@ const ui = {
   'error.bar_nominal_missing': 'give the nominal length of the bar',
   'error.file_unreadable': 'the file could not be read',
   'error.file_too_large': 'the file is {size} MB; the calculator reads files up to {limit} MB (about 2.6 million points)',
+  'error.tests_skipped': 'the tests run by themselves up to {limit} common points, and there are {points}: state the frames’ uncertainty (or hold a parameter) to run the adjustment and its tests, at about 25 µs and 600 bytes of memory a point',
 
   'example.frameA': 'Station A (paper Table 1)',
   'example.frameB': 'Station B (paper Table 2)',

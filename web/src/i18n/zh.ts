@@ -364,6 +364,7 @@ export const zh: Catalogue = {
   'error.bar_nominal_missing': '请给出标准尺的标称长度',
   'error.file_unreadable': '无法读取该文件',
   'error.file_too_large': '文件大小为 {size} MB；计算器最多读取 {limit} MB 的文件（约 260 万个点）',
+  'error.tests_skipped': '检验在不超过 {limit} 个公共点时自动进行，当前有 {points} 个：请给出坐标系的不确定度（或固定某个参数）以运行平差及其检验，每个点约需 25 µs 和 600 字节内存',
 
   'example.frameA': 'A 站 (论文表 1)',
   'example.frameB': 'B 站 (论文表 2)',
