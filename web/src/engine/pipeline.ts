@@ -231,6 +231,8 @@ export const LOO_AT_ONCE = 20_000;
  * it costs about 25 µs and 600 bytes of wasm memory a point (27 s and 570 MB at 10⁶), where the
  * closed form takes 0.1 µs. Above, it runs when asked for: σ stated, a parameter held, snooping. */
 export const TESTS_AT_ONCE = 100_000;
+/** A run that took longer than this to read its lists shows them before it fits. */
+const PARTIAL_AFTER_MS = 150;
 const LOO_CHUNK = 50_000;
 
 /** A closed-form fit and, while its leave-one-out residuals are still to come, the wasm state
@@ -413,6 +415,7 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
 
   return async (state, control = noControl) => {
     const ctl = control;
+    const started = performance.now();
     ctl.progress('parse', 0, 1);
     const parsed: (Outcome<ParsedList> | null)[] = [];
     for (const f of state.frames) parsed.push(await parseAsync(f.text, ctl));
@@ -450,6 +453,9 @@ export function createEngine(): (state: AppState, control?: Control) => Promise<
     out.pairing = pairing(a.value, b.value);
     if (!out.pairing.ok) return out;
     const p = out.pairing.value;
+    // Long lists just read: the panes and the pairing are shown now, not the last lists' figures
+    // beside the new lists while the fit runs.
+    if (performance.now() - started > PARTIAL_AFTER_MS) ctl.partial({ ...out });
     const excludedKey = state.excluded.length ? JSON.stringify([...state.excluded].sort()) : '';
     const sortTable = (r: Residuals) => {
       ctl.progress('sort', 0, 1);

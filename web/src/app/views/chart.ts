@@ -150,7 +150,8 @@ function drawDecimated(t: T, plot: ChartPlot, o: ChartOptions, readout: HTMLElem
   axes(t, svg, o, t('chart.pointNumber'), Y);
   // Point numbers along the x axis, at a round step.
   const step = Math.max(1, niceStep(n / 6));
-  for (let k = step; k <= n; k += step) svg.append(el('text', { x: X(k - 1), y: BOX.top + ph + 16, 'text-anchor': 'middle', class: 'chart-tick', 'data-raw': 'true' }, String(k)));
+  // The last number may stand at the right edge: it ends there rather than running past it.
+  for (let k = step; k <= n; k += step) svg.append(el('text', { x: X(k - 1), y: BOX.top + ph + 16, 'text-anchor': X(k - 1) > W - BOX.right - 20 ? 'end' : 'middle', class: 'chart-tick', 'data-raw': 'true' }, String(k)));
 
   const ranges = [columns.dx, columns.dy, columns.dz];
   const dMax = columns.dMax;
