@@ -19,14 +19,13 @@
 // returning milliseconds. Add rows there.
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
-import { readFile } from 'node:fs/promises';
-import { createServer } from 'node:http';
 import { tmpdir } from 'node:os';
-import { dirname, extname, join, normalize } from 'node:path';
+import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { build } from 'vite';
 import { appLines, appRows } from './bench-app.mjs';
+import { staticServer } from './static-server.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const arg = (name, fallback) => process.argv.find((a) => a.startsWith(`--${name}=`))?.split('=')[1] ?? fallback;
@@ -66,25 +65,6 @@ const ROWS = [
   },
 ];
 
-const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.wasm': 'application/wasm', '.css': 'text/css' };
-
-function serve(dir) {
-  return new Promise((resolve) => {
-    const server = createServer(async (req, res) => {
-      const path = normalize(decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname)).replace(/^(\.\.[/\\])+/, '');
-      const file = join(dir, path.endsWith('/') ? join(path, 'index.html') : path);
-      try {
-        const body = await readFile(file);
-        res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
-        res.end(body);
-      } catch {
-        res.writeHead(404).end('not found');
-      }
-    });
-    server.listen(0, '127.0.0.1', () => resolve(server));
-  });
-}
-
 const median = (xs) => [...xs].sort((x, y) => x - y)[xs.length >> 1];
 const ms = (x) => (x === undefined ? '—' : x < 1 ? x.toFixed(3) : x < 100 ? x.toFixed(2) : x.toFixed(0));
 const mb = (x) => `${(x / 2 ** 20).toFixed(1)}`;
@@ -110,7 +90,7 @@ async function main() {
     define: { __APP_VERSION__: '"bench"' },
     build: { outDir: out, emptyOutDir: true, target: 'es2022' },
   });
-  const server = await serve(out);
+  const server = await staticServer(out);
   const launch = () =>
     chromium.launch({
       executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',

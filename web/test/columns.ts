@@ -4,6 +4,7 @@ import { expect } from 'vitest';
 import type { MovedPoints, Solved } from '../src/engine/pipeline';
 import { IN_FIT, OVER_TOLERANCE, REJECTED } from '../src/engine/residuals';
 import { packedAt } from '../src/lib/packed';
+import type { ParsedList } from '../src/lib/parse';
 
 /** The residual columns read row by row (pairing order), flags as booleans. */
 export function rowsOf(s: Solved) {
@@ -34,4 +35,15 @@ export function othersOf(m: MovedPoints) {
   expect(m.ids.ends).toHaveLength(m.count);
   const three = (a: Float64Array, i: number) => Array.from(a.subarray(3 * i, 3 * i + 3));
   return Array.from({ length: m.count }, (_, i) => ({ id: packedAt(m.ids, i), line: m.lines[i], xyz: three(m.xyz, i), sigma: three(m.sigma, i) }));
+}
+
+/** A parsed list's points one by one, as the parser tests read them: a view of the columns. */
+export function withPoints(l: ParsedList) {
+  const points = Array.from({ length: l.count }, (_, i) => ({
+    id: l.ids?.[i] ?? null,
+    xyz: [...l.xyz.subarray(3 * i, 3 * i + 3)],
+    line: l.lines[i],
+    sigma: l.sigma ? [...l.sigma.subarray(3 * i, 3 * i + 3)] : null,
+  }));
+  return { ...l, points };
 }

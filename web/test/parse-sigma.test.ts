@@ -3,19 +3,10 @@
 import { describe, expect, it } from 'vitest';
 import paper from '../src/example/wang2014.json';
 import { pointsCsv } from '../src/lib/csv';
-import { parsePoints as parseColumns, sigmaAxis, type ParsedList } from '../src/lib/parse';
+import { parsePoints as parseColumns, sigmaAxis } from '../src/lib/parse';
+import { withPoints } from './columns';
 import { failure } from './helpers';
 
-/** The list's points one by one, as these tests read them: a view of the columns. */
-function withPoints(l: ParsedList) {
-  const points = Array.from({ length: l.count }, (_, i) => ({
-    id: l.ids?.[i] ?? null,
-    xyz: [...l.xyz.subarray(3 * i, 3 * i + 3)],
-    line: l.lines[i],
-    sigma: l.sigma ? [...l.sigma.subarray(3 * i, 3 * i + 3)] : null,
-  }));
-  return { ...l, points };
-}
 const parsePoints = (text: string) => withPoints(parseColumns(text));
 
 const fails = (text: string) => failure(() => parsePoints(text));
