@@ -96,9 +96,9 @@ test('two tabs editing at once: neither tab\'s text is lost; the tab that was be
   const context = await newContext(browser);
   const { page: one } = await openApp(t, browser, { context });
   const { page: two } = await openApp(t, browser, { context });
-  // Both edit before either save is written (saves are debounced).
-  await one.getByTestId('points-a').fill(listWith('from-one'));
-  await two.getByTestId('points-a').fill(listWith('from-two'));
+  // Both edit before either save is written (saves are debounced by 200 ms): at once, so that a
+  // loaded machine does not turn this into one tab after the other (the next test's case).
+  await Promise.all([one.getByTestId('points-a').fill(listWith('from-one')), two.getByTestId('points-a').fill(listWith('from-two'))]);
   await eventually(async () => {
     const all = await allSessions(one);
     assert.match(all, /from-one/, 'tab one\'s work is stored');
