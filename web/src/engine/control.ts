@@ -3,7 +3,7 @@
 import type { Result } from './pipeline';
 
 /** The pipeline's steps, as the progress bar names them. */
-export const STAGES = ['parse', 'fit', 'loo', 'adjust', 'sort', 'compare', 'others', 'export'] as const;
+export const STAGES = ['parse', 'fit', 'loo', 'adjust', 'sort', 'compare', 'others'] as const;
 export type Stage = (typeof STAGES)[number];
 
 export interface Control {

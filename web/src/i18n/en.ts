@@ -342,7 +342,6 @@ const ui = {
   'progress.sort': 'Sorting the table',
   'progress.compare': 'Comparing the methods',
   'progress.others': 'Transforming the other points',
-  'progress.export': 'Preparing the export',
   'progress.label': '{stage}…',
   'progress.cancel': 'Cancel',
   'progress.recompute': 'Calculate again',

@@ -343,7 +343,6 @@ export const zh: Catalogue = {
   'progress.sort': '排序表格',
   'progress.compare': '比较方法',
   'progress.others': '转换其他点',
-  'progress.export': '准备导出',
   'progress.label': '{stage}…',
   'progress.cancel': '取消',
   'progress.recompute': '重新计算',
