@@ -277,6 +277,23 @@ describe('a save that does not fit', () => {
 });
 
 describe('two tabs on one localStorage', () => {
+  it('a tab whose work is too large to store keeps it apart when another tab saves, never follows it', () => {
+    const huge = withText('P1,1,2,3\n'.repeat(MAX_STORED_CHARS / 9 + 1));
+    for (const how of ['event', 'save'] as const) {
+      const local = new MapStorage();
+      const one = new Persistence({ local, session: new MapStorage(), now: clock() });
+      const two = new Persistence({ local, session: new MapStorage(), now: clock() });
+      one.load();
+      two.load();
+      expect(one.save(huge).kind).toBe('failed');
+      expect(two.save(Y)).toEqual({ kind: 'saved' });
+      if (how === 'event') expect(one.otherTabSaved(KEYS.meta, huge)).toBeNull();
+      else expect(one.save(huge).kind).toBe('failed');
+      expect(one.status).toEqual({ kind: 'detached', reason: 'other-tab' });
+      expect(stored(local, KEYS.main)).toEqual(Y);
+    }
+  });
+
   function tabs() {
     const local = new MapStorage();
     const s1 = new MapStorage();

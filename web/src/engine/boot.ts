@@ -30,15 +30,18 @@ export function workerMaker(): WorkerMaker | null {
  * then computes on the page thread without trying again. */
 export function takeEarlyWorker(): Worker | 'refused' | null {
   const w = failed ? 'refused' : early;
+  // Its later errors are its calculator's to handle.
+  early?.removeEventListener('error', onEarlyError);
   early = null;
   failed = false;
   return w;
 }
 
 let failed = false;
+const onEarlyError = () => (failed = true);
 try {
   early = workerMaker()?.() ?? null;
-  early?.addEventListener('error', () => (failed = true));
+  early?.addEventListener('error', onEarlyError);
 } catch {
   // Refused by the host's policy at once: connectEngine finds out again and says so.
 }

@@ -67,6 +67,7 @@ function pageEngine(reason: 'unsupported' | 'refused' | 'failed'): EngineClient 
     },
     cancel() {
       latest++;
+      last = null;
     },
   };
 }
@@ -87,6 +88,8 @@ function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineC
   const runs = new Map<number, Pending>();
   const exports = new Map<number, (text: string | null) => void>();
   const details = new Map<number, (d: ResultDetail | null) => void>();
+  /** The state of the last result delivered. */
+  let shown: AppState | null = null;
   let broken: EngineClient | null = null;
 
   const start = (w = make()) => {
@@ -100,7 +103,10 @@ function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineC
       e.preventDefault();
       // A policy refusing the worker lands here too: Chromium does not throw from `new Worker`.
       console.warn('procrustes: the engine worker could not run; computing on the page thread.', e.message ?? '');
+      worker.terminate();
       const page = (broken ??= fallback());
+      // With nothing pending, the page engine still computes the result shown, for its exports.
+      if (runs.size === 0 && shown) void page.run(shown, () => {});
       for (const [, p] of runs) page.run(p.state, p.onProgress, p.onPartial).then(p.resolve, p.reject);
       runs.clear();
       for (const [, r] of exports) r(null);
@@ -141,7 +147,9 @@ function workerEngine(make: () => Worker, first: Worker, fallback: () => EngineC
         last = merge(m, last);
         if (m.partial) runs.get(m.id)?.onPartial?.(last);
         else {
-          runs.get(m.id)?.resolve(last);
+          const run = runs.get(m.id);
+          if (run) shown = run.state;
+          run?.resolve(last);
           runs.delete(m.id);
         }
         superseded(m.id);

@@ -39,6 +39,15 @@ function forPage(r: Result): Result {
   return { ...r, comparison, fit: { ok: true, value: { ...solved, rigorous: { ...rig, report } } } };
 }
 
+function attemptOrNull<T>(f: () => T | null): T | null {
+  try {
+    return f();
+  } catch (e) {
+    console.error('procrustes: an export failed in the worker', e);
+    return null;
+  }
+}
+
 /** Serves engine requests on `port` until the worker is terminated. */
 export function serve(port: Port): void {
   const engine = createEngine();
@@ -87,10 +96,11 @@ export function serve(port: Port): void {
       latest = req.id;
       void run(req);
     } else if (req.type === 'export') {
-      const text = last && state ? exportText(req.kind, state, last, req.meta) : null;
+      // Guarded: an uncaught error here would read, on the page, as a worker that cannot run.
+      const text = attemptOrNull(() => (last && state ? exportText(req.kind, state, last, req.meta) : null));
       port.postMessage({ type: 'export', id: req.id, text });
     } else if (req.type === 'detail') {
-      port.postMessage({ type: 'detail', id: req.id, detail: last ? resultDetail(last) : null });
+      port.postMessage({ type: 'detail', id: req.id, detail: attemptOrNull(() => (last ? resultDetail(last) : null)) });
     }
   });
 }

@@ -154,6 +154,11 @@ export class Persistence {
   /** Saves the state where this tab keeps it; returns the new status. */
   save(state: AppState): PersistStatus {
     if (!this.local) return this.status;
+    // Another tab's save first: a tab whose work cannot be stored must still keep it apart.
+    if (this.status.kind !== 'detached') {
+      const meta = readMeta(this.get(KEYS.meta));
+      if (meta && meta.seq !== this.seq) return this.detach('other-tab', state);
+    }
     // Far past any browser's quota: not even tried, so a million points do not cost a long
     // serialisation on every edit only to be refused.
     const chars = textChars(state);
@@ -162,8 +167,6 @@ export class Persistence {
     if (this.status.kind === 'detached') {
       return this.write(KEYS.tab(this.tabId), text) ? this.status : this.failed();
     }
-    const meta = readMeta(this.get(KEYS.meta));
-    if (meta && meta.seq !== this.seq) return this.detach('other-tab', state);
     // The stored copy holds this very state (just restored, or an edit undone): rewriting it would
     // change only its time, and the user's stored work stays byte for byte as it was.
     if (this.mainText !== null && withoutTime(this.mainText) === withoutTime(text)) return this.saved();
@@ -179,6 +182,12 @@ export class Persistence {
     if (!this.local || (key !== KEYS.meta && key !== null) || this.status.kind === 'detached') return null;
     const meta = readMeta(this.get(KEYS.meta));
     if (!meta || meta.seq === this.seq) return null;
+    // This tab's latest work is not stored (too large, or storage full): following the other tab
+    // would drop it, so it is kept apart.
+    if (this.status.kind === 'failed') {
+      this.detach('other-tab', current);
+      return null;
+    }
     // The other tab writes the number before the copy (and may drop the copy to make room for
     // it): until the copy itself has changed, the one here is the old one, and following it
     // would take the new copy's number for it. (The app asks again on the copy's own event.)
@@ -249,6 +258,8 @@ export class Persistence {
   private detach(reason: DetachReason, state: AppState): PersistStatus {
     this.status = { kind: 'detached', reason };
     this.sessionSet(KEYS.tabMode, reason);
+    const chars = textChars(state);
+    if (chars > MAX_STORED_CHARS) return this.failed(chars);
     return this.write(KEYS.tab(this.tabId), toSession(state, this.now())) ? this.status : this.failed();
   }
 
