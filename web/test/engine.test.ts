@@ -3,6 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import paper from '../src/example/wang2014.json';
 import { exampleState } from '../src/app/example';
+import { Cancelled } from '../src/engine/control';
 import { createEngine, modelOf, type Result, type Solved } from '../src/engine/pipeline';
 import { unpack } from '../src/lib/packed';
 import { translator } from '../src/i18n/i18n';
@@ -425,4 +426,46 @@ describe('other points', () => {
     const r = await createEngine()({ ...example(), otherPoints: 'T1,1,2,abc' });
     expect(r.others?.ok === false && r.others.error.code).toBe('not_a_number');
   });
+});
+
+describe('leave-one-out of a large fit, by chunks', () => {
+  /** n points of B and A = a rotated, shifted B with a little noise. */
+  function large(n: number): AppState {
+    const a = ['id,x,y,z'];
+    const b = ['id,x,y,z'];
+    for (let i = 0; i < n; i++) {
+      const p = [4000 * Math.sin(i * 0.618), 4000 * Math.cos(i * 0.414), 600 * Math.sin(i * 0.273)];
+      const noise = 0.01 * Math.sin(i * 12.9898);
+      b.push(`P${i},${p.map((v) => v.toFixed(4)).join(',')}`);
+      a.push(`P${i},${(p[1] + 10 + noise).toFixed(4)},${(-p[0] - 5).toFixed(4)},${(p[2] + 2 - noise).toFixed(4)}`);
+    }
+    const s = emptyState();
+    return { ...s, frames: [{ ...s.frames[0], text: a.join('\n') }, { ...s.frames[1], text: b.join('\n') }] };
+  }
+
+  it('a run stopped midway leaves its chunks to the next, which ends as a fresh engine does', async () => {
+    const state = large(120_000);
+    const engine = createEngine();
+    const starts: number[] = [];
+    let partials = 0;
+    // The first run is superseded after its first chunk of leave-one-out.
+    const stopping = {
+      progress: (stage: string, done: number) => stage === 'loo' && starts.push(done),
+      pause: async () => {
+        if (starts.length > 1) throw new Cancelled();
+      },
+      partial: () => partials++,
+    };
+    await expect(engine(state, stopping)).rejects.toBeInstanceOf(Cancelled);
+    expect(partials).toBeGreaterThan(0); // the fit was shown before its leave-one-out
+    const resumed: number[] = [];
+    const r = await engine(state, { progress: (stage, done) => stage === 'loo' && resumed.push(done), pause: async () => {}, partial: () => {} });
+    // It starts where the first run stopped, not at 0.
+    expect(starts).toEqual([0, 50_000]);
+    expect(resumed[0]).toBe(50_000);
+    const fresh = await createEngine()(state);
+    const loo = (x: Result) => (x.fit?.ok ? x.fit.value.residuals.loo : null);
+    expect(loo(r)).toEqual(loo(fresh));
+    expect(loo(r)?.every((v) => Number.isFinite(v))).toBe(true);
+  }, 120_000);
 });

@@ -245,6 +245,10 @@ interface Fitted {
   pending: BufferFit | null;
   /** The report with the leave-one-out residuals, once computed. */
   complete: FitReport | null;
+  /** Leave-one-out residuals computed so far (points 0 … looDone − 1): a run that stops midway
+   * leaves them for the next run on the same fit. */
+  loo: Float64Array | null;
+  looDone: number;
 }
 
 /** The common points' coordinates written straight into wasm memory, and fitted there. */
@@ -264,11 +268,11 @@ function fitPairs(a: ParsedList, b: ParsedList, p: Pairing, model: Model, exclud
     const handle = fitBuffers(buffer, { model, diagnosticsLimit: atOnce ? n : 0, copy: true });
     if (atOnce) {
       handle.free();
-      return { report: handle.report, buffer, pending: null, complete: handle.report };
+      return { report: handle.report, buffer, pending: null, complete: handle.report, loo: null, looDone: n };
     }
     // Deferred diagnostics: the duplicate check now (a hash pass), leave-one-out by chunks.
     const warnings = [...handle.report.warnings.filter((x) => x.code !== 'diagnostics_skipped'), ...duplicateWarnings(handle)];
-    return { report: { ...handle.report, warnings }, buffer, pending: handle, complete: null };
+    return { report: { ...handle.report, warnings }, buffer, pending: handle, complete: null, loo: new Float64Array(n), looDone: 0 };
   } catch (e) {
     buffer.free();
     throw e;
@@ -279,12 +283,14 @@ function fitPairs(a: ParsedList, b: ParsedList, p: Pairing, model: Model, exclud
 async function completeFit(f: Fitted, ctl: Control): Promise<FitReport> {
   if (f.complete) return f.complete;
   const handle = f.pending as BufferFit;
+  const loo = f.loo as Float64Array;
   const n = f.buffer.points;
-  const loo = new Float64Array(n);
-  for (let start = 0; start < n; start += LOO_CHUNK) {
-    ctl.progress('loo', start, n);
+  while (f.looDone < n) {
+    ctl.progress('loo', f.looDone, n);
     await ctl.pause();
-    loo.set(leaveOneOut(handle, start, Math.min(n, start + LOO_CHUNK)), start);
+    const end = Math.min(n, f.looDone + LOO_CHUNK);
+    loo.set(leaveOneOut(handle, f.looDone, end), f.looDone);
+    f.looDone = end;
   }
   handle.free();
   f.pending = null;
