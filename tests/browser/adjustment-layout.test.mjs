@@ -3,7 +3,7 @@
 // and other points, at 1280 and 800 px, in Chinese and in print. At 800 px nothing widens the page.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
-import { EXPECTED, artifact, eventually, figures, launch, newContext, openApp, paper, pointList } from './helpers.mjs';
+import { EXPECTED, adjustEverything, artifact, eventually, figures, launch, newContext, openApp } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -17,19 +17,7 @@ async function adjusted(t, options) {
   const context = await newContext(browser, options);
   const { page } = await openApp(t, browser, { context });
   await eventually(async () => assert.equal((await figures(page)).scale, EXPECTED.scaleText));
-  for (const f of ['a', 'b']) {
-    await page.getByTestId(`uncertainty-${f}`).locator('summary').click();
-    await page.getByTestId(`unc-kind-${f}`).selectOption('instrument');
-    await page.getByTestId(`unc-example-${f}`).click();
-  }
-  // A point bumped by 0.3 mm in y, for snooping to take out.
-  const a = paper.a.map((p) => [...p]);
-  a[3][1] += 0.3;
-  await page.getByTestId('points-a').fill(pointList(paper.ids, a));
-  await page.getByTestId('lock-s').check();
-  await page.getByTestId('adjustment').getByTestId('snooping').check();
-  await page.getByTestId('others-input').fill('P1, 100, 200, 300\nP2, 1000, 2000, 30\n');
-  await page.getByTestId('others-table').waitFor();
+  await adjustEverything(page, 'P1, 100, 200, 300\nP2, 1000, 2000, 30\n');
   await page.getByTestId('verdict').waitFor();
   await page.getByTestId('correlation').waitFor();
   return page;

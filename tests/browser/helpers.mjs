@@ -125,3 +125,23 @@ export async function confirmClick(page, testId, accept) {
 export function pointList(ids, points) {
   return ['point, x, y, z', ...points.map((p, i) => [ids[i], ...p.map((c) => c.toFixed(4))].join(', '))].join('\n') + '\n';
 }
+
+/**
+ * The paper's example under the rigorous adjustment with everything on: the tracker model in both
+ * frames, point 4 bumped by 0.3 mm in y (for snooping to take out), S held, snooping, and `others`
+ * as points to carry into A.
+ */
+export async function adjustEverything(page, others) {
+  for (const f of ['a', 'b']) {
+    await page.getByTestId(`uncertainty-${f}`).locator('summary').click();
+    await page.getByTestId(`unc-kind-${f}`).selectOption('instrument');
+    await page.getByTestId(`unc-example-${f}`).click();
+  }
+  const a = paper.a.map((p) => [...p]);
+  a[3][1] += 0.3;
+  await page.getByTestId('points-a').fill(pointList(paper.ids, a));
+  await page.getByTestId('lock-s').check();
+  await page.getByTestId('adjustment').getByTestId('snooping').check();
+  await page.getByTestId('others-input').fill(others);
+  await page.getByTestId('others-table').waitFor();
+}

@@ -6,7 +6,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 import ts from 'typescript';
-import { ROOT, confirmClick, eventually, launch, openApp, paper, pointList } from './helpers.mjs';
+import { ROOT, adjustEverything, confirmClick, eventually, launch, openApp } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -58,18 +58,7 @@ for (const lang of ['en', 'zh']) {
  * the global test, a rejected point, the snooping log, a held parameter, σ of other points, and a
  * field's message. */
 async function adjusted(page) {
-  for (const f of ['a', 'b']) {
-    await page.getByTestId(`uncertainty-${f}`).locator('summary').click();
-    await page.getByTestId(`unc-kind-${f}`).selectOption('instrument');
-    await page.getByTestId(`unc-example-${f}`).click();
-  }
-  const a = paper.a.map((p) => [...p]);
-  a[3][1] += 0.3;
-  await page.getByTestId('points-a').fill(pointList(paper.ids, a));
-  await page.getByTestId('lock-s').check();
-  await page.getByTestId('adjustment').getByTestId('snooping').check();
-  await page.getByTestId('others-input').fill('P1, 100, 200, 300\n');
-  await page.getByTestId('others-table').waitFor();
+  await adjustEverything(page, 'P1, 100, 200, 300\n');
   await page.getByTestId('statistics').getByTestId('snooping').waitFor();
 }
 
