@@ -3,6 +3,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 import { SCALE_TEXT, fileUrl, launch, openPage, paper, textOf } from './embed-helpers.mjs';
+import { eventually } from './helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -26,18 +27,6 @@ async function inWorkers(page, roots, count) {
     assert.equal(await w.evaluate(() => self.name), 'procrustes-engine');
   }
   for (const root of roots) assert.equal(await root.getByTestId('notice-no-worker').count(), 0);
-}
-
-async function eventually(check, timeout = 5000) {
-  const end = Date.now() + timeout;
-  for (;;) {
-    try {
-      return await check();
-    } catch (e) {
-      if (Date.now() > end) throw e;
-      await new Promise((r) => setTimeout(r, 50));
-    }
-  }
 }
 
 test('confluence.html: the iframe widget and the compact element', async (t) => {
